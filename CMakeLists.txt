@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(swingfree VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWINGFREE_BUILD_TESTS "Build the GoogleTest suites and integration tests" ON)
+option(SWINGFREE_BUILD_BENCHMARKS "Build the Google Benchmark target `bench`" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(api)
+add_subdirectory(storage)
+add_subdirectory(server)
+add_subdirectory(clients/cli)
+
+if(SWINGFREE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(SWINGFREE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+# swingfree::core — crane simulation and maneuver optimization. No I/O, no JSON, no threads.
+add_library(swingfree_core
+  src/crane_model.cpp
+  src/servo.cpp
+  src/rate_profile.cpp
+  src/bang_coast_bang.cpp
+  src/payload.cpp
+  src/simulator.cpp
+)
+add_library(swingfree::core ALIAS swingfree_core)
+target_include_directories(swingfree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swingfree_core PUBLIC Eigen3::Eigen NLopt::nlopt)

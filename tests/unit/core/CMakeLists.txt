@@ -1,0 +1,5 @@
+add_executable(core_tests
+  rate_profile_test.cpp
+)
+target_link_libraries(core_tests PRIVATE swingfree::core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
