@@ -1,1 +1,6 @@
-# (populated by its layer)
+# `bench`: Google Benchmark executable; run it with scripts/bench.sh, which prints the figures
+# recorded in docs/benchmarks.md.
+add_executable(bench
+  simulate_bench.cpp
+)
+target_link_libraries(bench PRIVATE swingfree::core benchmark::benchmark_main)
