@@ -10,3 +10,5 @@ add_library(swingfree_core
 add_library(swingfree::core ALIAS swingfree_core)
 target_include_directories(swingfree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swingfree_core PUBLIC Eigen3::Eigen NLopt::nlopt)
+# The core never reads errno; without it the math calls in the hot loop can be inlined.
+target_compile_options(swingfree_core PRIVATE -fno-math-errno)

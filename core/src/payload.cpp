@@ -51,9 +51,12 @@ SwingAcceleration swing_acceleration(const CraneGeometry& geometry, const Effect
   const Vec3 a_tip{ddpx - w_slew * w_slew * px, 2.0 * w_slew * dpx + dw_slew * px, ddpz};
 
   // Applied accelerations other than the cable tension: gravity, wind, swing damping.
-  const double cs = std::cos(q.slew_rad), ss = std::sin(q.slew_rad);
-  Vec3 applied{cs * effects.wind_x_mps2 + ss * effects.wind_y_mps2,
-               -ss * effects.wind_x_mps2 + cs * effects.wind_y_mps2, -geometry.gravity_mps2};
+  Vec3 applied{0.0, 0.0, -geometry.gravity_mps2};
+  if (effects.wind_x_mps2 != 0.0 || effects.wind_y_mps2 != 0.0) {
+    const double cs = std::cos(q.slew_rad), ss = std::sin(q.slew_rad);
+    applied.x = cs * effects.wind_x_mps2 + ss * effects.wind_y_mps2;
+    applied.y = -ss * effects.wind_x_mps2 + cs * effects.wind_y_mps2;
+  }
   if (effects.swing_damping_per_s != 0.0) {
     applied = applied + (-effects.swing_damping_per_s * L) * w_dot;
   }
