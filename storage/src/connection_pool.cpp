@@ -1,0 +1,48 @@
+#include "swingfree/storage/connection_pool.hpp"
+
+#include "swingfree/storage/schema.hpp"
+
+namespace swingfree::storage {
+
+ConnectionPool::ConnectionPool(std::string path, std::size_t max_connections)
+    : path_(std::move(path)),
+      max_connections_(path_ == ":memory:" ? 1 : (max_connections == 0 ? 1 : max_connections)) {
+  auto db = std::make_unique<Database>(path_);
+  migrate(*db);
+  idle_.push_back(std::move(db));
+  open_ = 1;
+}
+
+ConnectionPool::Lease::~Lease() {
+  if (db_) pool_->release(std::move(db_));
+}
+
+ConnectionPool::Lease ConnectionPool::acquire() {
+  std::unique_lock lock(mutex_);
+  returned_.wait(lock, [&] { return !idle_.empty() || open_ < max_connections_; });
+  if (!idle_.empty()) {
+    std::unique_ptr<Database> db = std::move(idle_.back());
+    idle_.pop_back();
+    return Lease(*this, std::move(db));
+  }
+  ++open_;
+  lock.unlock();
+  try {
+    return Lease(*this, std::make_unique<Database>(path_));
+  } catch (...) {
+    lock.lock();
+    --open_;
+    returned_.notify_one();
+    throw;
+  }
+}
+
+void ConnectionPool::release(std::unique_ptr<Database> db) {
+  {
+    std::lock_guard lock(mutex_);
+    idle_.push_back(std::move(db));
+  }
+  returned_.notify_one();
+}
+
+}  // namespace swingfree::storage
