@@ -16,15 +16,15 @@ BangCoastBang bcb_from_json(const nlohmann::json& value, Axis axis, const std::s
   const double dist = reader.required_number("dist");
   bcb.distance = axis == Axis::hoist ? dist : deg_to_rad(dist);
 
-  detail::check_range(bcb.tp1_s, detail::Range::non_negative(), reader.path_of("tp1"));
-  detail::check_range(bcb.tp2_s, detail::Range::non_negative(), reader.path_of("tp2"));
-  detail::check_range(bcb.tf_s, detail::Range::positive(), reader.path_of("tf"));
+  detail::check_range(bcb.tp1_s, detail::Range::non_negative(), reader.path_of("tp1"), "s");
+  detail::check_range(bcb.tp2_s, detail::Range::non_negative(), reader.path_of("tp2"), "s");
+  detail::check_range(bcb.tf_s, detail::Range::positive(), reader.path_of("tf"), "s");
   if (bcb.coast_s() < 0.0) {
     throw InputError(error_code::out_of_range,
                      "tp1 + tp2 = " + detail::format_number(bcb.tp1_s + bcb.tp2_s) +
                          " s exceeds tf = " + detail::format_number(bcb.tf_s) +
                          " s: the coast would be negative",
-                     reader.path_of("tp2"));
+                     reader.path_of("tp2"), "s");
   }
   return bcb;
 }

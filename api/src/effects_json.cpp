@@ -20,14 +20,14 @@ const std::vector<EffectSpec>& effect_specs() {
   static const std::vector<EffectSpec> kEffects = {
       {"initial_swing",  // deg, from the rest direction
        {{"tangential", &Effects::initial_swing_tangential_rad, deg_to_rad(1.0),
-         Range::open(-90.0, 90.0)},
+         Range::open(-90.0, 90.0), "deg"},
         {"radial", &Effects::initial_swing_radial_rad, deg_to_rad(1.0),
-         Range::open(-90.0, 90.0)}}},
+         Range::open(-90.0, 90.0), "deg"}}},
       {"wind",  // m/s^2, steady horizontal acceleration on the payload, world frame
-       {{"x", &Effects::wind_x_mps2, 1.0, Range::any()},
-        {"y", &Effects::wind_y_mps2, 1.0, Range::any()}}},
+       {{"x", &Effects::wind_x_mps2, 1.0, Range::any(), "m/s^2"},
+        {"y", &Effects::wind_y_mps2, 1.0, Range::any(), "m/s^2"}}},
       {"swing_damping",  // 1/s, linear damping of the payload velocity relative to the boom tip
-       {{"rate", &Effects::swing_damping_per_s, 1.0, Range::non_negative()}}},
+       {{"rate", &Effects::swing_damping_per_s, 1.0, Range::non_negative(), "1/s"}}},
   };
   return kEffects;
 }

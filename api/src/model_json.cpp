@@ -19,27 +19,27 @@ using detail::Range;
 using nlohmann::json;
 
 const std::array<NumberField<CraneGeometry>, 5> kGeometryFields = {{
-    {"boom_length", &CraneGeometry::boom_length_m, 1.0, Range::positive()},
-    {"pivot_offset", &CraneGeometry::pivot_offset_m, 1.0, Range::any()},
-    {"drum_radius", &CraneGeometry::drum_radius_m, 1.0, Range::positive()},
-    {"cable_length", &CraneGeometry::cable_length_m, 1.0, Range::positive()},
-    {"gravity", &CraneGeometry::gravity_mps2, 1.0, Range::positive()},
+    {"boom_length", &CraneGeometry::boom_length_m, 1.0, Range::positive(), "m"},
+    {"pivot_offset", &CraneGeometry::pivot_offset_m, 1.0, Range::any(), "m"},
+    {"drum_radius", &CraneGeometry::drum_radius_m, 1.0, Range::positive(), "m"},
+    {"cable_length", &CraneGeometry::cable_length_m, 1.0, Range::positive(), "m"},
+    {"gravity", &CraneGeometry::gravity_mps2, 1.0, Range::positive(), "m/s^2"},
 }};
 
 // Gains per motor degree at the edge, per motor radian in the core.
 constexpr double kPerDeg = 1.0 / deg_to_rad(1.0);
 
 const std::array<NumberField<ServoParams>, 10> kServoFields = {{
-    {"kf", &ServoParams::kf_V_s_per_rad, kPerDeg, Range::non_negative()},
-    {"kp", &ServoParams::kp_V_s_per_rad, kPerDeg, Range::non_negative()},
-    {"ki", &ServoParams::ki_V_per_rad, kPerDeg, Range::non_negative()},
-    {"v_min", &ServoParams::v_min_V, 1.0, Range::any()},
-    {"v_max", &ServoParams::v_max_V, 1.0, Range::any()},
-    {"v_deadzone", &ServoParams::v_deadzone_V, 1.0, Range::non_negative()},
-    {"v_bias", &ServoParams::v_bias_V, 1.0, Range::any()},
-    {"km", &ServoParams::km_rad_per_V_s, deg_to_rad(1.0), Range::positive()},
-    {"tau", &ServoParams::tau_s, 1.0, Range::positive()},
-    {"gear_ratio", &ServoParams::gear_ratio, 1.0, Range::positive()},
+    {"kf", &ServoParams::kf_V_s_per_rad, kPerDeg, Range::non_negative(), "V/(deg/s)"},
+    {"kp", &ServoParams::kp_V_s_per_rad, kPerDeg, Range::non_negative(), "V/(deg/s)"},
+    {"ki", &ServoParams::ki_V_per_rad, kPerDeg, Range::non_negative(), "V/deg"},
+    {"v_min", &ServoParams::v_min_V, 1.0, Range::any(), "V"},
+    {"v_max", &ServoParams::v_max_V, 1.0, Range::any(), "V"},
+    {"v_deadzone", &ServoParams::v_deadzone_V, 1.0, Range::non_negative(), "V"},
+    {"v_bias", &ServoParams::v_bias_V, 1.0, Range::any(), "V"},
+    {"km", &ServoParams::km_rad_per_V_s, deg_to_rad(1.0), Range::positive(), "(deg/s)/V"},
+    {"tau", &ServoParams::tau_s, 1.0, Range::positive(), "s"},
+    {"gear_ratio", &ServoParams::gear_ratio, 1.0, Range::positive(), ""},
 }};
 
 constexpr std::array<Axis, kAxisCount> kAxes = {Axis::slew, Axis::luff, Axis::hoist};

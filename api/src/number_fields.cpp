@@ -35,10 +35,12 @@ std::string format_number(double v) {
   return buf;
 }
 
-void check_range(double v, const Range& range, const std::string& path) {
+void check_range(double v, const Range& range, const std::string& path, std::string_view unit) {
   if (range.contains(v)) return;
+  const std::string suffix = unit.empty() ? "" : " " + std::string(unit);
   throw InputError(error_code::out_of_range,
-                   "must be " + range.describe() + ", got " + format_number(v), path);
+                   "must be " + range.describe() + suffix + ", got " + format_number(v) + suffix,
+                   path);
 }
 
 }  // namespace swingfree::api::detail

@@ -5,6 +5,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -35,13 +36,15 @@ struct NumberField {
   double Struct::*member;
   double si_per_user;  // core value = user value * si_per_user
   Range range;         // in user units
+  const char* unit;    // the user unit, for messages ("" for none)
 };
 
 // A number for messages: shortest form that reads back the same to 9 digits.
 std::string format_number(double v);
 
-// Throws out_of_range naming path unless range contains v.
-void check_range(double v, const Range& range, const std::string& path);
+// Throws out_of_range naming path unless range contains v ("must be > 0 m, got -1").
+void check_range(double v, const Range& range, const std::string& path,
+                 std::string_view unit = "");
 
 template <class Struct>
 std::vector<std::string> field_keys(std::span<const NumberField<Struct>> fields) {
@@ -57,7 +60,7 @@ void read_fields(const JsonObjectReader& reader, std::span<const NumberField<Str
                  Struct& target) {
   for (const auto& f : fields) {
     if (const auto v = reader.number(f.key)) {
-      check_range(*v, f.range, reader.path_of(f.key));
+      check_range(*v, f.range, reader.path_of(f.key), f.unit);
       target.*f.member = *v * f.si_per_user;
     }
   }

@@ -26,8 +26,8 @@ StartConfiguration start_configuration(double slew_deg, double luff_deg, double 
   require_finite(luff_deg, json_path(path, "luff"));
   require_finite(hoist_m, json_path(path, "hoist"));
   // The boom must point above the horizon and below the vertical; the cable must exist.
-  detail::check_range(luff_deg, detail::Range::open(0.0, 90.0), json_path(path, "luff"));
-  detail::check_range(hoist_m, detail::Range::positive(), json_path(path, "hoist"));
+  detail::check_range(luff_deg, detail::Range::open(0.0, 90.0), json_path(path, "luff"), "deg");
+  detail::check_range(hoist_m, detail::Range::positive(), json_path(path, "hoist"), "m");
   return StartConfiguration{deg_to_rad(slew_deg), deg_to_rad(luff_deg), hoist_m};
 }
 

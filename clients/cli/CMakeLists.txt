@@ -1,1 +1,9 @@
-# (populated by its layer)
+# The `swingfree` command-line tool: one file per subcommand (see subcommands.hpp).
+add_executable(swingfree
+  main.cpp
+  cli_args.cpp
+  cli_io.cpp
+  simulate_command.cpp
+)
+target_include_directories(swingfree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swingfree PRIVATE swingfree::api swingfree::core)
