@@ -24,7 +24,7 @@ BangCoastBang bcb_from_json(const nlohmann::json& value, Axis axis, const std::s
                      "tp1 + tp2 = " + detail::format_number(bcb.tp1_s + bcb.tp2_s) +
                          " s exceeds tf = " + detail::format_number(bcb.tf_s) +
                          " s: the coast would be negative",
-                     reader.path_of("tp2"), "s");
+                     reader.path_of("tp2"));
   }
   return bcb;
 }
