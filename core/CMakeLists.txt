@@ -6,6 +6,12 @@ add_library(swingfree_core
   src/bang_coast_bang.cpp
   src/payload.cpp
   src/simulator.cpp
+  src/maneuver.cpp
+  src/metrics.cpp
+  src/plan_evaluation.cpp
+  src/plan_encoding.cpp
+  src/nlopt_local.cpp
+  src/optimizer.cpp
 )
 add_library(swingfree::core ALIAS swingfree_core)
 target_include_directories(swingfree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
