@@ -77,16 +77,20 @@ class CartesianPayload {
   }
 
  private:
-  TipMotion tip(double t) const {
-    return tip_motion(model_.geometry, bcb_motion(m_.slew, m_.start.slew_rad, t),
-                      bcb_motion(m_.luff, m_.start.luff_rad, t));
+  // Joint motion at t on the pieces that hold at piece_t (a step's midpoint).
+  TipMotion tip(double t, double piece_t) const {
+    return tip_motion(model_.geometry, bcb_motion(m_.slew, m_.start.slew_rad, t, piece_t),
+                      bcb_motion(m_.luff, m_.start.luff_rad, t, piece_t));
   }
-  Motion1d cable(double t) const { return bcb_motion(m_.hoist, m_.start.cable_m, t); }
+  TipMotion tip(double t) const { return tip(t, t); }
+  Motion1d cable(double t, double piece_t) const {
+    return bcb_motion(m_.hoist, m_.start.cable_m, t, piece_t);
+  }
 
   // Payload acceleration: gravity, wind, damping relative to the tip, and the cable tension.
-  Vector3d acceleration(double t, const Vector3d& r, const Vector3d& v) const {
-    const TipMotion tm = tip(t);
-    const Motion1d l = cable(t);
+  Vector3d acceleration(double t, double piece_t, const Vector3d& r, const Vector3d& v) const {
+    const TipMotion tm = tip(t, piece_t);
+    const Motion1d l = cable(t, piece_t);
     const Effects& e = model_.effects;
     const Vector3d d = r - tm.r, d_dot = v - tm.v;
     const Vector3d f = Vector3d(e.wind_x_mps2, e.wind_y_mps2, -model_.geometry.gravity_mps2) -
@@ -99,13 +103,14 @@ class CartesianPayload {
   }
 
   void step(double t, double h) {
-    const Vector3d k1r = v_, k1v = acceleration(t, r_, v_);
+    const double mid = t + 0.5 * h;
+    const Vector3d k1r = v_, k1v = acceleration(t, mid, r_, v_);
     const Vector3d k2r = v_ + 0.5 * h * k1v;
-    const Vector3d k2v = acceleration(t + 0.5 * h, r_ + 0.5 * h * k1r, k2r);
+    const Vector3d k2v = acceleration(mid, mid, r_ + 0.5 * h * k1r, k2r);
     const Vector3d k3r = v_ + 0.5 * h * k2v;
-    const Vector3d k3v = acceleration(t + 0.5 * h, r_ + 0.5 * h * k2r, k3r);
+    const Vector3d k3v = acceleration(mid, mid, r_ + 0.5 * h * k2r, k3r);
     const Vector3d k4r = v_ + h * k3v;
-    const Vector3d k4v = acceleration(t + h, r_ + h * k3r, k4r);
+    const Vector3d k4v = acceleration(t + h, mid, r_ + h * k3r, k4r);
     r_ += h / 6.0 * (k1r + 2.0 * (k2r + k3r) + k4r);
     v_ += h / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v);
   }
@@ -113,7 +118,7 @@ class CartesianPayload {
   // Onto |d| = L and d.d' = L L'.
   void project(double t) {
     const TipMotion tm = tip(t);
-    const Motion1d l = cable(t);
+    const Motion1d l = cable(t, t);
     const Vector3d u = (r_ - tm.r).normalized();
     r_ = tm.r + l.position * u;
     const Vector3d d_dot = v_ - tm.v;

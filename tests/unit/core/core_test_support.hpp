@@ -19,22 +19,28 @@ struct Motion1d {
 };
 
 // Closed-form motion of an ideal actuator following a bang-coast-bang rate profile from `start`,
-// written out piece by piece so that it does not rely on RateProfile's integration.
-inline Motion1d bcb_motion(const BangCoastBang& b, double start, double t_s) {
+// written out piece by piece so that it does not rely on RateProfile's integration. The piece is
+// the one that holds at piece_t_s: an integrator passes its step's midpoint, so that a stage at
+// a knot sees the acceleration of the step's own piece (as the core's simulator does).
+inline Motion1d bcb_motion(const BangCoastBang& b, double start, double t_s, double piece_t_s) {
   const double v = b.peak_rate();
-  const double a1 = b.tp1_s > 0.0 ? v / b.tp1_s : 0.0;
-  const double a2 = b.tp2_s > 0.0 ? v / b.tp2_s : 0.0;
   const double t_decel = b.tf_s - b.tp2_s;
-  if (t_s <= 0.0) return {start, 0.0, 0.0};
-  if (t_s < b.tp1_s) return {start + 0.5 * a1 * t_s * t_s, a1 * t_s, a1};
   const double p1 = start + 0.5 * v * b.tp1_s;
-  if (t_s < t_decel) return {p1 + v * (t_s - b.tp1_s), v, 0.0};
   const double p2 = p1 + v * (t_decel - b.tp1_s);
-  if (t_s < b.tf_s) {
-    const double dt = t_s - t_decel;
+  if (piece_t_s < 0.0) return {start, 0.0, 0.0};
+  if (piece_t_s < b.tp1_s) {
+    const double a1 = v / b.tp1_s;
+    return {start + 0.5 * a1 * t_s * t_s, a1 * t_s, a1};
+  }
+  if (piece_t_s < t_decel) return {p1 + v * (t_s - b.tp1_s), v, 0.0};
+  if (piece_t_s < b.tf_s) {
+    const double a2 = v / b.tp2_s, dt = t_s - t_decel;
     return {p2 + v * dt - 0.5 * a2 * dt * dt, v - a2 * dt, -a2};
   }
   return {start + b.distance, 0.0, 0.0};
+}
+inline Motion1d bcb_motion(const BangCoastBang& b, double start, double t_s) {
+  return bcb_motion(b, start, t_s, t_s);
 }
 
 // Joint commands made of one bang-coast-bang profile per axis (a zero distance means no motion).
