@@ -57,10 +57,6 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-bool finite_configuration(const StartConfiguration& c) {
-  return std::isfinite(c.slew_rad) && std::isfinite(c.luff_rad) && std::isfinite(c.cable_m);
-}
-
 void check_configuration(const StartConfiguration& c, const std::string& name,
                          std::vector<RequestIssue>& out) {
   const char* axis_fields[kAxisCount] = {".slew", ".luff", ".hoist"};

@@ -111,9 +111,9 @@ bool MetricsSink::on_sample(const Sample& s) {
         std::max(m_.residual_amplitude_tangential_rad, std::abs(e1));
     m_.residual_amplitude_radial_rad = std::max(m_.residual_amplitude_radial_rad, std::abs(e2));
     // Settling: within tolerance of the peaks (final once t > tf) and of every target.
-    const double tol = spec_.residual_tolerance_pct / 100.0;
-    bool settled = std::abs(e1) <= tol * m_.peak_swing_tangential_rad &&
-                   std::abs(e2) <= tol * m_.peak_swing_radial_rad;
+    const double allowed = spec_.residual_tolerance_pct / 100.0 *
+                           std::max(m_.peak_swing_tangential_rad, m_.peak_swing_radial_rad);
+    bool settled = std::abs(e1) <= allowed && std::abs(e2) <= allowed;
     for (int a = 0; a < kAxisCount; ++a) {
       settled = settled && std::abs(s.joint[a] - spec_.target[a]) <= spec_.tolerance[a];
     }

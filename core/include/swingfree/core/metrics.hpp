@@ -47,9 +47,10 @@ struct ManeuverMetrics {
   // servo would saturate).
   std::array<bool, kAxisCount> saturated{};
   // The first sample time after tf from which, until the window end, both swing components stay
-  // within residual_tolerance_pct of their peaks and every joint within its tolerance; NaN when
-  // that never happens inside the window. Never before tf: a maneuver is not done while it is
-  // still commanded.
+  // within residual_tolerance_pct of the larger of the two peaks and every joint within its
+  // tolerance; NaN when that never happens inside the window. The larger peak, because a
+  // component that hardly swung (the radial one of a pure slew) would otherwise never settle.
+  // Never before tf: a maneuver is not done while it is still commanded.
   double settle_time_s{0.0};
 
   double max_residual_fraction_pct() const;

@@ -53,10 +53,11 @@ class PlanEncoding {
   int dimension_{0};
 };
 
-// How far a servo joint stops short of its command when it comes to rest after moving
+// How far a servo joint stops short of its command when it creeps to rest after moving
 // `distance` (sign: the direction of motion): the dead-zone lets the motor stop while the
-// integral path still holds an error. Adding it to the commanded distance lands the joint on the
-// request. Zero for ideal actuators.
+// integral path still holds an error, at the edge of the rest band for a slow approach (a
+// brisk stop may end anywhere inside the band). The seeds add it to the commanded distance.
+// Zero for ideal actuators.
 double dead_zone_shortfall(const ManeuverRequest& r, Axis a, double distance);
 
 }  // namespace swingfree

@@ -1,0 +1,30 @@
+// min_time on the paper case: faster than the paper's 4.66 s, swing-free and where it was asked.
+#include <gtest/gtest.h>
+
+#include "paper_case.hpp"
+#include "swingfree/core/optimizer.hpp"
+
+namespace swingfree {
+namespace {
+
+TEST(MinTime, PaperCaseOnTheServoBeatsThePaper) {
+  ManeuverRequest r = test::paper_case(paper_servo_model(), Saturation::allowed, 4.7);
+  r.objective = Objective::min_time;
+  const ManeuverResult res = optimize(r);
+  ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+  EXPECT_LT(res.duration_s, 4.66);
+  EXPECT_GE(res.duration_s, kinematic_lower_bound_s(r));
+  const ManeuverMetrics& m = res.metrics_servo;
+  EXPECT_LE(m.residual_fraction_tangential_pct, 1.0);
+  EXPECT_LE(m.residual_fraction_radial_pct, 1.0);
+  EXPECT_LE(std::abs(rad_to_deg(m.final_joint_error[0])), 0.1);
+  EXPECT_LE(std::abs(rad_to_deg(m.final_joint_error[1])), 0.1);
+  // Landing the slew needs more than the requested 40 deg: the dead-zone stops it short.
+  EXPECT_GT(res.plan.of(Axis::slew).profile.distance, deg_to_rad(40.0));
+  // Done for good within the window: settled, and not before the command ended.
+  EXPECT_GE(m.settle_time_s, res.duration_s);
+  EXPECT_LT(m.settle_time_s, res.duration_s + 4.0 * 2.0065);
+}
+
+}  // namespace
+}  // namespace swingfree
