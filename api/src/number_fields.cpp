@@ -37,7 +37,8 @@ std::string format_number(double v) {
 
 void check_range(double v, const Range& range, const std::string& path, std::string_view unit) {
   if (range.contains(v)) return;
-  const std::string suffix = unit.empty() ? "" : " " + std::string(unit);
+  std::string suffix;
+  if (!unit.empty()) suffix.append(" ").append(unit);
   throw InputError(error_code::out_of_range,
                    "must be " + range.describe() + suffix + ", got " + format_number(v) + suffix,
                    path);

@@ -1,1 +1,6 @@
-# (populated by the CLI layer)
+# End-to-end tests of the real `swingfree` binary; each scenario is its own CTest entry.
+foreach(scenario help preset model_file negative_start bcb reproduce bad_csv bad_model bad_start usage)
+  add_test(NAME cli.simulate.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh ${scenario} $<TARGET_FILE:swingfree>)
+  set_tests_properties(cli.simulate.${scenario} PROPERTIES TIMEOUT 60)
+endforeach()

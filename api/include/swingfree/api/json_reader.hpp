@@ -37,6 +37,9 @@ class JsonObjectReader {
                    std::initializer_list<std::string_view> allowed_keys);
   JsonObjectReader(const nlohmann::json& value, std::string path,
                    const std::vector<std::string>& allowed_keys);
+  // The reader refers to the value: it must outlive the reader.
+  JsonObjectReader(nlohmann::json&&, std::string, std::initializer_list<std::string_view>) = delete;
+  JsonObjectReader(nlohmann::json&&, std::string, const std::vector<std::string>&) = delete;
 
   const std::string& path() const { return path_; }
   std::string path_of(std::string_view key) const { return json_path(path_, key); }
