@@ -1,1 +1,31 @@
-# (populated by its layer)
+# swingfree-server — HTTP/JSON maneuver service: routes, job queue and workers, metrics.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# Embed api/openapi.yaml as a byte array; editing the YAML re-runs this at the next build.
+set(SWINGFREE_OPENAPI_YAML ${PROJECT_SOURCE_DIR}/api/openapi.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWINGFREE_OPENAPI_YAML})
+file(READ ${SWINGFREE_OPENAPI_YAML} openapi_hex HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "'\\\\x\\1'," OPENAPI_BYTES "${openapi_hex}")
+configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp @ONLY)
+
+# Everything but main(), so tests can drive the service in-process.
+add_library(swingfree_server_lib
+  src/sha256.cpp
+  src/commands_csv.cpp
+  src/metrics.cpp
+  src/job_service.cpp
+  src/server_config.cpp
+  src/routes.cpp
+  src/http_api.cpp
+  src/simulation_solver.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+)
+add_library(swingfree::server ALIAS swingfree_server_lib)
+target_include_directories(swingfree_server_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swingfree_server_lib
+  PUBLIC swingfree::storage swingfree::core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB)
+
+add_executable(swingfree-server src/main.cpp)
+target_link_libraries(swingfree-server PRIVATE swingfree_server_lib PkgConfig::HTTPLIB)

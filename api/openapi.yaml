@@ -1,0 +1,316 @@
+openapi: 3.1.0
+info:
+  title: swingfree maneuver service
+  version: 0.1.0
+  description: >
+    Swing-free boom-crane maneuvers over HTTP/JSON. A maneuver request is validated, reduced to a
+    canonical form (start and end quantized to 0.01 deg and 1 mm, the model resolved, defaults
+    filled in) and keyed by the SHA-256 of that form plus the solver version. Cached keys are
+    answered at once; misses become one persistent job per key, computed by a worker pool.
+    Units: degrees, deg/s, m, m/s, s. Every error body is an Error object.
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /v1/maneuvers:
+    post:
+      summary: Request a maneuver
+      description: >
+        Cached: 200 with the maneuver. Otherwise 202 with the job computing it (identical
+        concurrent requests share one job) and a Location header. With `wait`, blocks up to that
+        many seconds for the job and answers 200 if it finished in time.
+      parameters:
+        - name: wait
+          in: query
+          required: false
+          schema: {type: number, minimum: 0, maximum: 60, default: 0}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ManeuverRequest'}
+      responses:
+        '200':
+          description: The maneuver, from the cache or computed within `wait`.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Maneuver'}
+        '202':
+          description: Accepted; the job computing it.
+          headers:
+            Location:
+              schema: {type: string}
+              description: /v1/jobs/{id}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '503':
+          description: The job queue is full; retry after the given seconds.
+          headers:
+            Retry-After:
+              schema: {type: integer}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+    get:
+      summary: List cached maneuvers
+      description: In key order; pass `next_cursor` back as `cursor` for the next page.
+      parameters:
+        - name: limit
+          in: query
+          required: false
+          schema: {type: integer, minimum: 1, maximum: 1000, default: 100}
+        - name: cursor
+          in: query
+          required: false
+          schema: {type: string}
+      responses:
+        '200':
+          description: One page of maneuvers.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [maneuvers, next_cursor]
+                properties:
+                  maneuvers:
+                    type: array
+                    items: {$ref: '#/components/schemas/ManeuverSummary'}
+                  next_cursor: {type: [string, 'null']}
+        '400': {$ref: '#/components/responses/BadRequest'}
+  /v1/maneuvers/{key}:
+    get:
+      summary: Get a maneuver
+      description: >
+        JSON by default; with `Accept: text/csv` or `format=csv` the command history as CSV with
+        the columns t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate (s, deg/s, deg/s, m/s).
+      parameters:
+        - name: key
+          in: path
+          required: true
+          schema: {type: string, pattern: '^[0-9a-f]{64}$'}
+        - name: format
+          in: query
+          required: false
+          schema: {type: string, enum: [json, csv], default: json}
+      responses:
+        '200':
+          description: The maneuver.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Maneuver'}
+            text/csv:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /v1/jobs/{id}:
+    get:
+      summary: Get a job's state
+      parameters:
+        - {$ref: '#/components/parameters/JobId'}
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '404': {$ref: '#/components/responses/NotFound'}
+    delete:
+      summary: Cancel a job
+      description: >
+        A queued job is cancelled at once; a running one is asked to stop and the call waits for
+        it (under a second with a solver that polls its stop flag as required).
+      parameters:
+        - {$ref: '#/components/parameters/JobId'}
+      responses:
+        '200':
+          description: The job after cancellation.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409':
+          description: The job had already ended.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /v1/models:
+    get:
+      summary: Model presets a request may name
+      responses:
+        '200':
+          description: The presets.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [models]
+                properties:
+                  models:
+                    type: array
+                    items:
+                      type: object
+                      required: [name, description]
+                      properties:
+                        name: {type: string}
+                        description: {type: string}
+  /healthz:
+    get:
+      summary: Liveness
+      responses:
+        '200':
+          description: The process serves HTTP.
+          content:
+            application/json:
+              schema: {type: object, properties: {status: {const: ok}}}
+  /readyz:
+    get:
+      summary: Readiness
+      responses:
+        '200':
+          description: Workers running and the database answering.
+          content:
+            application/json:
+              schema: {type: object, properties: {status: {const: ready}}}
+        '503':
+          description: Not ready.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /metrics:
+    get:
+      summary: Prometheus metrics
+      description: >
+        Text exposition format 0.0.4: swingfree_http_requests_total{route,status},
+        swingfree_cache_hits_total, swingfree_cache_misses_total, swingfree_queue_depth,
+        swingfree_jobs_running, swingfree_jobs_finished_total{state},
+        swingfree_job_duration_seconds (histogram).
+      responses:
+        '200':
+          description: The metrics.
+          content:
+            text/plain:
+              schema: {type: string}
+  /v1/openapi.yaml:
+    get:
+      summary: This document
+      responses:
+        '200':
+          description: OpenAPI 3.1 YAML.
+          content:
+            application/yaml:
+              schema: {type: string}
+components:
+  parameters:
+    JobId:
+      name: id
+      in: path
+      required: true
+      schema: {type: integer, minimum: 1}
+  responses:
+    BadRequest:
+      description: >
+        Invalid input: malformed JSON (code invalid_json, message with line and column), a wrong
+        type, a missing or unknown field, a value out of range (NaN and Infinity are not JSON;
+        numbers that overflow to infinity are out of range). `path` names the field.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    NotFound:
+      description: No such maneuver, job or route.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    TooLarge:
+      description: The body exceeds 1 MiB.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      properties:
+        error:
+          type: object
+          required: [code, message, path]
+          properties:
+            code:
+              type: string
+              examples: [invalid_json, wrong_type, missing_field, unknown_field, out_of_range,
+                         not_found, job_finished, queue_full, payload_too_large, internal]
+            message: {type: string}
+            path:
+              type: string
+              description: The offending field (e.g. start.luff, options.sample_hz); empty for the body.
+    Configuration:
+      type: object
+      required: [slew, luff, hoist]
+      additionalProperties: false
+      properties:
+        slew: {type: number, description: deg}
+        luff: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: deg}
+        hoist: {type: number, exclusiveMinimum: 0, description: cable length, m}
+    ManeuverRequest:
+      type: object
+      required: [start, end]
+      description: >
+        The request of the running solver (GET /v1/models lists the models it accepts). The
+        `simulate` solver flies one fixed bang-coast-bang profile per axis; its options are
+        max_duration (s, (0, 60], default 5), sample_hz ([1, 1000], default 100) and
+        simulated_duration (s, default max_duration plus four pendulum periods).
+      properties:
+        start: {$ref: '#/components/schemas/Configuration'}
+        end: {$ref: '#/components/schemas/Configuration'}
+        model:
+          oneOf:
+            - {type: string}
+            - {type: object}
+        options: {type: object}
+    Commands:
+      type: object
+      required: [sample_hz, t, slew_rate, luff_rate, hoist_rate]
+      properties:
+        sample_hz: {type: number}
+        t: {type: array, items: {type: number}, description: s}
+        slew_rate: {type: array, items: {type: number}, description: deg/s}
+        luff_rate: {type: array, items: {type: number}, description: deg/s}
+        hoist_rate: {type: array, items: {type: number}, description: m/s}
+    Maneuver:
+      type: object
+      required: [key, url, solver_version, created_at, request, result]
+      properties:
+        key: {type: string}
+        url: {type: string}
+        solver_version: {type: string}
+        created_at: {type: string, format: date-time}
+        request: {type: object, description: the canonical request}
+        result:
+          type: object
+          required: [commands]
+          properties:
+            commands: {$ref: '#/components/schemas/Commands'}
+    ManeuverSummary:
+      type: object
+      required: [key, url, solver_version, created_at]
+      properties:
+        key: {type: string}
+        url: {type: string}
+        solver_version: {type: string}
+        created_at: {type: string, format: date-time}
+    Job:
+      type: object
+      required: [id, url, key, state, progress, evaluations, created_at, started_at, finished_at]
+      properties:
+        id: {type: integer}
+        url: {type: string}
+        key: {type: string}
+        state: {type: string, enum: [queued, running, done, failed, cancelled]}
+        progress: {type: number, minimum: 0, maximum: 1}
+        evaluations: {type: integer}
+        created_at: {type: string, format: date-time}
+        started_at: {type: [string, 'null'], format: date-time}
+        finished_at: {type: [string, 'null'], format: date-time}
+        maneuver_url: {type: string, description: present when done}
+        error: {type: string, description: the reason, when failed or cancelled}

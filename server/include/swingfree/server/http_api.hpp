@@ -1,0 +1,40 @@
+// The HTTP/JSON face of the service: installs every route of routes.hpp on a cpp-httplib server,
+// the error handlers (every error body is {"error": {"code", "message", "path"}}) and the
+// request metrics. httplib itself stays out of this header.
+#pragma once
+
+#include <cstddef>
+
+#include "swingfree/server/job_service.hpp"
+#include "swingfree/server/maneuver_solver.hpp"
+#include "swingfree/server/metrics.hpp"
+#include "swingfree/storage/maneuver_store.hpp"
+
+namespace httplib {
+class Server;
+}
+
+namespace swingfree::server {
+
+// Largest request body accepted; larger ones get 413.
+inline constexpr std::size_t kMaxBodyBytes = 1 << 20;
+// Longest `?wait=` a client may ask a POST /v1/maneuvers to block, s.
+inline constexpr double kMaxWait_s = 60.0;
+
+class HttpApi {
+ public:
+  HttpApi(storage::ManeuverStore& store, JobService& jobs, ManeuverSolver& solver,
+          Metrics& metrics)
+      : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics) {}
+
+  // Registers the routes, error and exception handlers, logger and body limit on server.
+  void install(httplib::Server& server);
+
+ private:
+  storage::ManeuverStore& store_;
+  JobService& jobs_;
+  ManeuverSolver& solver_;
+  Metrics& metrics_;
+};
+
+}  // namespace swingfree::server

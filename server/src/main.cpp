@@ -1,0 +1,126 @@
+// swingfree-server: parses the configuration, opens the database, recovers interrupted jobs,
+// starts the workers and serves HTTP until SIGINT or SIGTERM.
+#include <httplib.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <utility>
+
+#include "swingfree/server/http_api.hpp"
+#include "swingfree/server/server_config.hpp"
+#include "swingfree/server/simulation_solver.hpp"
+
+namespace {
+
+using swingfree::server::ManeuverSolver;
+
+// Selectable solvers; the first is the default. The optimizer's adapter goes first once it
+// exists; "simulate" stays for tests that need jobs of controllable length.
+const std::vector<std::pair<std::string, std::function<std::unique_ptr<ManeuverSolver>()>>>&
+solver_registry() {
+  static const std::vector<
+      std::pair<std::string, std::function<std::unique_ptr<ManeuverSolver>()>>>
+      registry = {
+          {"simulate", [] { return std::make_unique<swingfree::server::SimulationSolver>(); }},
+      };
+  return registry;
+}
+
+// HTTP connections served at once: keep-alive clients each hold a thread, and `?wait=` blocks one.
+constexpr std::size_t kHttpThreads = 32;
+
+int run(const swingfree::server::ServerConfig& config) {
+  namespace fs = std::filesystem;
+  std::unique_ptr<ManeuverSolver> solver;
+  for (const auto& [name, make] : solver_registry()) {
+    if (name == config.solver) solver = make();
+  }
+  const std::size_t workers =
+      config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency());
+
+  const fs::path db_dir = fs::path(config.db_path).parent_path();
+  if (!db_dir.empty() && config.db_path != ":memory:") fs::create_directories(db_dir);
+  swingfree::storage::ConnectionPool pool(config.db_path, kHttpThreads + workers);
+  swingfree::storage::ManeuverStore store(pool);
+  swingfree::server::Metrics metrics;
+  swingfree::server::JobService jobs(store, *solver, metrics,
+                                     {workers, config.queue_limit, config.job_timeout_s});
+
+  httplib::Server http;
+  http.new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
+  http.set_keep_alive_max_count(10000);
+  swingfree::server::HttpApi api(store, jobs, *solver, metrics);
+  api.install(http);
+
+  const int port = config.port == 0 ? http.bind_to_any_port(config.host)
+                                    : (http.bind_to_port(config.host, config.port) ? config.port : -1);
+  if (port < 0) {
+    std::fprintf(stderr, "swingfree-server: cannot listen on %s:%d\n", config.host.c_str(),
+                 config.port);
+    return 1;
+  }
+  jobs.start();
+
+  // SIGINT/SIGTERM are blocked in every thread (main blocked them before any thread existed);
+  // this thread alone receives them and stops the listener.
+  std::thread signals([&http] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    int sig = 0;
+    sigwait(&set, &sig);
+    http.stop();
+  });
+  signals.detach();
+
+  std::printf("listening on %s:%d (solver %s, %zu workers, db %s)\n", config.host.c_str(), port,
+              solver->version().c_str(), workers, config.db_path.c_str());
+  std::fflush(stdout);
+  const bool ok = http.listen_after_bind();
+  jobs.stop();
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const auto& entry : solver_registry()) names.push_back(entry.first);
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::optional<swingfree::server::ServerConfig> config;
+  try {
+    config = swingfree::server::parse_server_config(
+        args,
+        [](const std::string& name) -> std::optional<std::string> {
+          const char* v = std::getenv(name.c_str());
+          return v ? std::optional<std::string>(v) : std::nullopt;
+        },
+        names);
+  } catch (const swingfree::server::ConfigError& e) {
+    std::fprintf(stderr, "swingfree-server: %s\n", e.what());
+    return 2;
+  }
+  if (!config) {
+    std::cout << swingfree::server::server_usage(names);
+    return 0;
+  }
+
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  try {
+    return run(*config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swingfree-server: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,21 @@
+#include "swingfree/server/routes.hpp"
+
+namespace swingfree::server {
+
+const std::vector<Route>& routes() {
+  static const std::vector<Route> table = {
+      {RouteId::submit_maneuver, "POST", "/v1/maneuvers", "/v1/maneuvers"},
+      {RouteId::list_maneuvers, "GET", "/v1/maneuvers", "/v1/maneuvers"},
+      {RouteId::get_maneuver, "GET", "/v1/maneuvers/{key}", "/v1/maneuvers/([^/]+)"},
+      {RouteId::get_job, "GET", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
+      {RouteId::cancel_job, "DELETE", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
+      {RouteId::list_models, "GET", "/v1/models", "/v1/models"},
+      {RouteId::healthz, "GET", "/healthz", "/healthz"},
+      {RouteId::readyz, "GET", "/readyz", "/readyz"},
+      {RouteId::metrics, "GET", "/metrics", "/metrics"},
+      {RouteId::openapi, "GET", "/v1/openapi.yaml", "/v1/openapi.yaml"},
+  };
+  return table;
+}
+
+}  // namespace swingfree::server
