@@ -1,6 +1,7 @@
 # End-to-end tests of the real `swingfree` binary; each scenario is its own CTest entry.
 foreach(scenario help preset model_file negative_start bcb reproduce bad_csv bad_model bad_start usage)
   add_test(NAME cli.simulate.${scenario}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh ${scenario} $<TARGET_FILE:swingfree>)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh ${scenario} $<TARGET_FILE:swingfree>
+                   ${PROJECT_SOURCE_DIR}/tests/unit/api/fixtures)
   set_tests_properties(cli.simulate.${scenario} PROPERTIES TIMEOUT 60)
 endforeach()

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # End-to-end tests of `swingfree simulate`, one scenario per CTest entry:
-#   simulate_test.sh SCENARIO PATH/TO/swingfree
+#   simulate_test.sh SCENARIO PATH/TO/swingfree FIXTURE_DIR
 set -euo pipefail
 
 scenario=$1
 swingfree=$2
+fixtures=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -86,18 +87,7 @@ case $scenario in
 
   model_file)
     # The issue's model JSON, every field spelled out, is the paper-servo preset.
-    cat >model.json <<'JSON'
-{"geometry": {"boom_length": 2.37, "pivot_offset": 0.0, "drum_radius": 0.017,
-              "cable_length": 1.0, "gravity": 9.81},
- "actuators": {"model": "servo",
-   "slew":  {"kf": 0.0053, "kp": 0.05, "ki": 0.005, "v_min": -10, "v_max": 10,
-             "v_deadzone": 0.35, "v_bias": -0.33, "km": 145, "tau": 0.01, "gear_ratio": 100},
-   "luff":  {"kf": 0.0056, "kp": 0.02, "ki": 0.025, "v_min": -11.3, "v_max": 11.3,
-             "v_deadzone": 0, "v_bias": -1.85, "km": 143, "tau": 0.01, "gear_ratio": 100},
-   "hoist": {"kf": 0.0050, "kp": 0.02, "ki": 0.025, "v_min": -10, "v_max": 11,
-             "v_deadzone": 0, "v_bias": 0.50, "km": 177, "tau": 0.01, "gear_ratio": 10}},
- "effects": {}}
-JSON
+    cp "$fixtures/paper_servo_model.json" model.json
     write_paper_bcb
     "$swingfree" simulate --model model.json --bcb bcb.json --start 0,65,1 --out a.csv
     "$swingfree" simulate --model paper-servo --bcb bcb.json --start 0,65,1 --out b.csv

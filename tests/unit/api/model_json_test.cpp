@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -66,16 +68,11 @@ TEST(ModelJson, EmptyObjectIsThePaperServoModel) {
 }
 
 TEST(ModelJson, IssueExampleWithEveryFieldEqualsTheDefaults) {
-  const CraneModel m = model_from_text(R"({"geometry": {"boom_length": 2.37, "pivot_offset": 0.0,
-      "drum_radius": 0.017, "cable_length": 1.0, "gravity": 9.81},
-    "actuators": {"model": "servo",
-      "slew":  {"kf": 0.0053, "kp": 0.05, "ki": 0.005, "v_min": -10, "v_max": 10,
-                "v_deadzone": 0.35, "v_bias": -0.33, "km": 145, "tau": 0.01, "gear_ratio": 100},
-      "luff":  {"kf": 0.0056, "kp": 0.02, "ki": 0.025, "v_min": -11.3, "v_max": 11.3,
-                "v_deadzone": 0, "v_bias": -1.85, "km": 143, "tau": 0.01, "gear_ratio": 100},
-      "hoist": {"kf": 0.0050, "kp": 0.02, "ki": 0.025, "v_min": -10, "v_max": 11,
-                "v_deadzone": 0, "v_bias": 0.50, "km": 177, "tau": 0.01, "gear_ratio": 10}},
-    "effects": {}})");
+  // Issue 2's model JSON, every field spelled out (also used by tests/cli).
+  std::ifstream in(SWINGFREE_API_FIXTURES "/paper_servo_model.json");
+  ASSERT_TRUE(in) << "fixture missing";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const CraneModel m = model_from_text(text);
   const std::vector<double> got = all_fields(m), want = all_fields(paper_servo_model());
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12 * std::abs(want[i]));
