@@ -180,5 +180,33 @@ TEST(FreePendulum, ConicalMotionSatisfiesTheEquationsOfMotion) {
   }
 }
 
+// Slow hoisting conserves the pendulum's adiabatic invariant E / omega ~ L^(3/2) theta0^2, so a
+// small swing grows as L^(-3/4) while the cable is hauled in (the 2 L' theta' term feeds it) and
+// shrinks while it is paid out. Hauling 1.0 m -> 0.5 m in 40 s keeps L' / (L omega) below 0.006.
+TEST(FreePendulum, SlowHoistingScalesTheAmplitudeAsLToTheMinusThreeQuarters) {
+  struct Case {
+    double from_m, to_m;
+  };
+  for (const Case c : {Case{1.0, 0.5}, Case{0.5, 1.0}}) {
+    CraneModel model = paper_ideal_model();
+    model.effects.initial_swing_tangential_rad = deg_to_rad(1.0);
+    JointCommands commands;
+    commands.of(Axis::hoist) = BangCoastBang{2.0, 2.0, 40.0, c.to_m - c.from_m}.to_rate_profile();
+    SimulationOptions options;
+    options.duration_s = 50.0;
+    const RunLog log =
+        simulate_run(model, commands, {0.0, deg_to_rad(50.0), c.from_m}, options);
+    double amplitude = 0.0;
+    for (const Sample& s : log.samples) {
+      if (s.t_s > 42.0) amplitude = std::max(amplitude, std::abs(s.swing_tangential_rad));
+    }
+    const double expected = deg_to_rad(1.0) * std::pow(c.to_m / c.from_m, -0.75);
+    std::printf("hoisting %.1f -> %.1f m: amplitude %.5f deg, adiabatic %.5f deg\n", c.from_m,
+                c.to_m, rad_to_deg(amplitude), rad_to_deg(expected));
+    // The largest sample misses the peak by up to (omega dt)^2 / 8 = 2.5e-4 at 0.5 m.
+    EXPECT_NEAR(amplitude / expected, 1.0, 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace swingfree
