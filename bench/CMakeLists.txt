@@ -2,5 +2,6 @@
 # recorded in docs/benchmarks.md.
 add_executable(bench
   simulate_bench.cpp
+  optimize_bench.cpp
 )
 target_link_libraries(bench PRIVATE swingfree::core benchmark::benchmark_main)

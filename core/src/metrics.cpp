@@ -28,7 +28,9 @@ MetricsSpec make_metrics_spec(const CraneModel& model, double command_end_s,
                               double position_tolerance_rad, double cable_tolerance_m) {
   MetricsSpec s;
   s.command_end_s = command_end_s;
-  s.window_end_s = command_end_s + 4.0 * pendulum_period_s(model.geometry, end.cable_m);
+  const double period = pendulum_period_s(model.geometry, end.cable_m);
+  s.window_end_s = command_end_s + 4.0 * period;
+  s.hold_from_s = command_end_s + period;
   s.target = {end.slew_rad, end.luff_rad, end.cable_m};
   s.tolerance = {position_tolerance_rad, position_tolerance_rad, cable_tolerance_m};
   s.residual_tolerance_pct = residual_tolerance_pct;
@@ -115,7 +117,11 @@ bool MetricsSink::on_sample(const Sample& s) {
                            std::max(m_.peak_swing_tangential_rad, m_.peak_swing_radial_rad);
     bool settled = std::abs(e1) <= allowed && std::abs(e2) <= allowed;
     for (int a = 0; a < kAxisCount; ++a) {
-      settled = settled && std::abs(s.joint[a] - spec_.target[a]) <= spec_.tolerance[a];
+      const double error = std::abs(s.joint[a] - spec_.target[a]);
+      settled = settled && error <= spec_.tolerance[a];
+      if (s.t_s >= spec_.hold_from_s) {
+        m_.held_joint_error[a] = std::max(m_.held_joint_error[a], error);
+      }
     }
     if (!settled) {
       settle_candidate_s_ = kNaN;

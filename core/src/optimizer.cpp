@@ -120,8 +120,10 @@ class Search {
     return worst;
   }
 
-  // Sum of squared constraint ratios (residual fractions over their tolerance, final joint
-  // errors over theirs); feasible when every ratio is at most 1.
+  // Sum of squared constraint ratios (residual fractions over their tolerance, joint errors
+  // held from one period after tf to the window end over theirs); feasible when every ratio is
+  // at most 1. Holding, not just ending, on target: a slew that creeps onto its target only at
+  // the window end is not done at tf (docs/optimizer.md).
   double constraint_cost(const ManeuverPlan& plan, const double* x) {
     double sum = 0.0, worst_ratio = 0.0;
     const double tol[kAxisCount] = {r_.position_tolerance_rad, r_.position_tolerance_rad,
@@ -132,7 +134,9 @@ class Search {
       double ratios[2 + kAxisCount] = {
           m.residual_fraction_tangential_pct / r_.residual_tolerance_pct,
           m.residual_fraction_radial_pct / r_.residual_tolerance_pct};
-      for (int a = 0; a < kAxisCount; ++a) ratios[2 + a] = std::abs(m.final_joint_error[a]) / tol[a];
+      for (int a = 0; a < kAxisCount; ++a) {
+        ratios[2 + a] = std::max(m.held_joint_error[a], std::abs(m.final_joint_error[a])) / tol[a];
+      }
       for (double q : ratios) {
         if (!std::isfinite(q)) return kDivergedCost;
         sum += q * q;

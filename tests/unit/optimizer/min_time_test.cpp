@@ -8,7 +8,8 @@ namespace swingfree {
 namespace {
 
 TEST(MinTime, PaperCaseOnTheServoBeatsThePaper) {
-  ManeuverRequest r = test::paper_case(paper_servo_model(), Saturation::allowed, 4.7);
+  // max_duration 5 s: the continuation starts from a plan feasible there (docs/optimizer.md).
+  ManeuverRequest r = test::paper_case(paper_servo_model(), Saturation::allowed, 5.0);
   r.objective = Objective::min_time;
   const ManeuverResult res = optimize(r);
   ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
@@ -19,11 +20,14 @@ TEST(MinTime, PaperCaseOnTheServoBeatsThePaper) {
   EXPECT_LE(m.residual_fraction_radial_pct, 1.0);
   EXPECT_LE(std::abs(rad_to_deg(m.final_joint_error[0])), 0.1);
   EXPECT_LE(std::abs(rad_to_deg(m.final_joint_error[1])), 0.1);
+  // On target from one period after tf on, not just at the window end.
+  EXPECT_LE(rad_to_deg(m.held_joint_error[0]), 0.1);
+  EXPECT_LE(rad_to_deg(m.held_joint_error[1]), 0.1);
   // Landing the slew needs more than the requested 40 deg: the dead-zone stops it short.
   EXPECT_GT(res.plan.of(Axis::slew).profile.distance, deg_to_rad(40.0));
-  // Done for good within the window: settled, and not before the command ended.
+  // Done for good within about a period of the command's end (period 2.006 s at 1 m).
   EXPECT_GE(m.settle_time_s, res.duration_s);
-  EXPECT_LT(m.settle_time_s, res.duration_s + 4.0 * 2.0065);
+  EXPECT_LT(m.settle_time_s, res.duration_s + 2.01);
 }
 
 }  // namespace

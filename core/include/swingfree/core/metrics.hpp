@@ -15,6 +15,7 @@ namespace swingfree {
 struct MetricsSpec {
   double command_end_s{0.0};  // tf: the latest axis' command end
   double window_end_s{0.0};   // tf + 4 pendulum periods at the end cable length
+  double hold_from_s{0.0};    // tf + 1 period: from here on the joints should hold their targets
   std::array<double, kAxisCount> target{};     // requested end joints: rad, rad, m
   std::array<double, kAxisCount> tolerance{};  // joint tolerance for settling: rad, rad, m
   double residual_tolerance_pct{1.0};          // swing tolerance for settling
@@ -40,6 +41,9 @@ struct ManeuverMetrics {
   double residual_fraction_radial_pct{0.0};
   // Measured minus requested joint at the window end: rad, rad, m.
   std::array<double, kAxisCount> final_joint_error{};
+  // Largest |measured - requested| over the samples in [hold_from, window end]: a joint that
+  // only creeps onto its target at the window end has a large one.
+  std::array<double, kAxisCount> held_joint_error{};
   std::array<double, kAxisCount> peak_command_rate{};  // max |commanded rate|
   std::array<double, kAxisCount> peak_joint_rate{};    // max |measured rate|
   // An axis saturated when its amplifier input reached a limit (servo model) or its measured

@@ -1,0 +1,42 @@
+// Wall time and cost evaluations of one optimization of the seed paper's test maneuver (slew
+// 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) on the servo model with saturation allowed, for both
+// objectives (max_duration 4.7 s for residual, 5 s for min_time: the bounds of the tests and
+// docs/optimizer.md). Each iteration is a full optimize() call.
+#include <benchmark/benchmark.h>
+
+#include "swingfree/core/optimizer.hpp"
+
+namespace swingfree {
+namespace {
+
+ManeuverRequest paper_request(Objective objective) {
+  ManeuverRequest r;
+  r.start = {0.0, deg_to_rad(65.0), 1.0};
+  r.end = {deg_to_rad(40.0), deg_to_rad(35.0), 1.0};
+  r.model = paper_servo_model();
+  r.objective = objective;
+  r.saturation = Saturation::allowed;
+  r.max_duration_s = objective == Objective::residual ? 4.7 : 5.0;
+  return r;
+}
+
+void run(benchmark::State& state, Objective objective) {
+  const ManeuverRequest r = paper_request(objective);
+  ManeuverResult res;
+  for (auto _ : state) {
+    res = optimize(r);
+    benchmark::DoNotOptimize(res.duration_s);
+  }
+  state.counters["evaluations"] = res.solver.evaluations;
+  state.counters["maneuver_s"] = res.duration_s;
+  state.counters["residual_pct"] = res.metrics_servo.max_residual_fraction_pct();
+}
+
+void BM_OptimizeResidual(benchmark::State& state) { run(state, Objective::residual); }
+void BM_OptimizeMinTime(benchmark::State& state) { run(state, Objective::min_time); }
+
+BENCHMARK(BM_OptimizeResidual)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_OptimizeMinTime)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace swingfree
