@@ -93,15 +93,19 @@ int run_simulate(std::span<const std::string> argv) {
   const StartConfiguration start =
       api::start_configuration(start_values[0], start_values[1], start_values[2], "--start");
   const JointCommands commands = load_commands(args);
+  const std::string commands_option = args.has("bcb") ? "--bcb" : "--commands";
+  api::check_commanded_cable(commands, start, commands_option);
 
   SimulationOptions options;
   options.sample_hz = positive_option(args, "sample-hz", options.sample_hz);
   options.duration_s =
       positive_option(args, "duration", default_duration_s(model, commands, start));
   if (options.duration_s * options.sample_hz > kMaxSamples) {
-    throw api::InputError(code::out_of_range,
-                          "duration x sample rate asks for more than 1e7 samples",
-                          args.has("duration") ? "--duration" : "--sample-hz");
+    std::ostringstream message;
+    message << options.duration_s << " s at " << options.sample_hz
+            << " Hz asks for more than 1e7 samples";
+    throw api::InputError(code::out_of_range, message.str(),
+                          args.has("sample-hz") ? "--sample-hz" : "--duration");
   }
 
   const RunLog run = simulate_run(model, commands, start, options);

@@ -189,6 +189,9 @@ JSON
       simulate --bcb bcb.json --start 0,45 --out out.csv
     expect_error "--start: expected a number, got 'x'" \
       simulate --bcb bcb.json --start 0,x,1 --out out.csv
+    echo '{"hoist": {"tp1": 0.5, "tp2": 0.5, "tf": 2, "dist": -1.5}}' >hoist.json
+    expect_error "--bcb: the hoist commands shorten the cable from 1 m to -0.5 m at t = 2 s" \
+      simulate --bcb hoist.json --start 0,45,1 --out out.csv
     [[ ! -e out.csv ]] || fail "a failed run left an output file"
     ;;
 

@@ -40,5 +40,18 @@ TEST(StartConfiguration, FromJson) {
                      "unknown_field", "start.x", "unknown field");
 }
 
+TEST(CommandedCable, MustStayPositive) {
+  const StartConfiguration start{0.0, 0.5, 1.0};
+  JointCommands c;
+  // Pays in at 0.5 m/s for 1 s then out: shortest, 0.5 m, where the rate changes sign at t = 1.
+  c.of(Axis::hoist) = RateProfile({0.0, 2.0}, {-1.0, 1.0});
+  EXPECT_NO_THROW(check_commanded_cable(c, start, "hoist"));
+  c.of(Axis::hoist) = RateProfile({0.0, 4.0}, {-2.0, 2.0});  // 1 m - 2 m at t = 2 s
+  EXPECT_INPUT_ERROR(check_commanded_cable(c, start, "cmd.csv"), "out_of_range", "cmd.csv",
+                     "shorten the cable from 1 m to -1 m at t = 2 s");
+  c.of(Axis::hoist) = RateProfile({0.0, 1.0}, {-1.0, -1.0});  // ends at 0 m
+  EXPECT_INPUT_ERROR(check_commanded_cable(c, start, "x"), "out_of_range", "x", "to 0 m at t = 1 s");
+}
+
 }  // namespace
 }  // namespace swingfree::api
