@@ -60,6 +60,12 @@ SwingAcceleration swing_acceleration(const CraneGeometry& geometry, const Effect
   if (effects.swing_damping_per_s != 0.0) {
     applied = applied + (-effects.swing_damping_per_s * L) * w_dot;
   }
+  if (effects.aero_drag_per_m != 0.0) {
+    // Payload velocity in still air: tip velocity plus the cable's own motion.
+    const Vec3 v_tip{dpx, w_slew * px, lb * cb * q.luff_rate};
+    const Vec3 v = v_tip + dL * w + L * w_dot;
+    applied = applied + (-effects.aero_drag_per_m * std::sqrt(dot(v, v))) * v;
+  }
 
   // L * M * q_ddot = J^T * rhs with M = diag(1, cos^2(tangential)); w's own direction is
   // carried by the tension and drops out of the projection.

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
+#include "rk4.hpp"
+#include "sensor_stage.hpp"
 #include "swingfree/core/payload.hpp"
 #include "swingfree/core/servo.hpp"
 
@@ -10,15 +13,28 @@ namespace swingfree {
 
 namespace {
 
-// State layout: per axis the motor angle (relative to its start) and rate, then the swing.
-constexpr int kSwingBase = 2 * kAxisCount;
+// State layout: per axis kAxisStates values, then the swing (tangential, radial and rates).
+enum AxisState {
+  kMotorAngle = 0,  // servo: motor angle relative to its start (rad)
+  kMotorRate,       // servo: motor rate (rad/s)
+  kCommandDone,     // integral of the conditioned command (joint units): the commanded travel
+  kLaggedRate,      // lagged conditioned command (only with a lag)
+  kJointTravel,     // joint travel after scale and backlash (only with backlash)
+  kAxisStates
+};
+constexpr int kSwingBase = kAxisStates * kAxisCount;
 constexpr int kStateSize = kSwingBase + 4;
 using State = std::array<double, kStateSize>;
+
+// Coulomb friction switches sign smoothly across this band of motor speed, so that the ODE stays
+// smooth enough for the fixed step (its stiffness is Km * F / (tau * band)).
+constexpr double kFrictionBand_rad_s = 2.0;
 
 // What one axis needs during a run, resolved once at its start.
 struct AxisDrive {
   bool servo{false};
   ServoParams params{};
+  AxisEffects effects{};
   double joint_per_motor{1.0};  // joint units per motor rad: 1/N (slew, luff), r/N (hoist)
   double start{0.0};            // joint position at t = 0 (rad or m)
   double rest_error_rad{0.0};   // command minus motor angle held at rest
@@ -27,6 +43,25 @@ struct AxisDrive {
 struct AxisMotion {
   double position, rate, acc;
 };
+
+// The conditioned command (delay is applied by the caller's segment): dead-band, bias, limit.
+struct Conditioned {
+  double rate, slope;
+};
+Conditioned condition(const AxisEffects& e, double rate, double slope) {
+  Conditioned c{rate, slope};
+  if (e.deadband > 0.0) {
+    if (std::abs(rate) <= e.deadband) {
+      c = {0.0, 0.0};
+    } else {
+      c.rate = rate > 0.0 ? rate - e.deadband : rate + e.deadband;
+    }
+  }
+  c.rate += e.rate_bias;
+  if (c.rate > e.rate_max) c = {e.rate_max, 0.0};
+  if (c.rate < e.rate_min) c = {e.rate_min, 0.0};
+  return c;
+}
 
 class RunDynamics {
  public:
@@ -37,6 +72,7 @@ class RunDynamics {
       AxisDrive& d = drive_[a];
       d.servo = servo;
       d.params = model.actuators.servo[a];
+      d.effects = model.effects.axis[a];
       const double joint_per_servo_rad =
           a == static_cast<int>(Axis::hoist) ? model.geometry.drum_radius_m : 1.0;
       d.joint_per_motor = joint_per_servo_rad / d.params.gear_ratio;
@@ -45,33 +81,62 @@ class RunDynamics {
     }
   }
 
-  // Joint motion of axis a at time t for the command piece seg.
+  // Joint motion of axis a at time t on the (delayed) command piece seg; fills the axis' state
+  // derivatives in dx.
   AxisMotion axis_motion(int a, double t, const RateSegment& seg, const State& x,
-                         double* motor_acc) const {
+                         double* dx) const {
     const AxisDrive& d = drive_[a];
-    if (!d.servo) {
-      *motor_acc = 0.0;
-      return {d.start + seg.integral(t), seg.rate(t), seg.slope};
+    const AxisEffects& e = d.effects;
+    const double* s = &x[kAxisStates * a];
+
+    // Conditioned command, optionally lagged.
+    const Conditioned c = condition(e, seg.rate(t), seg.slope);
+    double u = c.rate, du = c.slope;
+    if (e.lag_s > 0.0) {
+      u = s[kLaggedRate];
+      du = (c.rate - u) / e.lag_s;
     }
-    const double motor_angle = x[2 * a], motor_rate = x[2 * a + 1];
-    const double cmd_motor_rate = seg.rate(t) / d.joint_per_motor;
-    const double error = d.rest_error_rad + seg.integral(t) / d.joint_per_motor - motor_angle;
-    const double v_m = servo_motor_voltage(d.params, cmd_motor_rate, motor_rate, error);
-    *motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
-    return {d.start + d.joint_per_motor * motor_angle, d.joint_per_motor * motor_rate,
-            d.joint_per_motor * *motor_acc};
+    dx[kLaggedRate] = e.lag_s > 0.0 ? du : 0.0;
+    dx[kCommandDone] = u;
+
+    // Actuator.
+    AxisMotion m{s[kCommandDone], u, du};
+    if (d.servo) {
+      const double motor_angle = s[kMotorAngle], motor_rate = s[kMotorRate];
+      const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
+      double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
+      if (e.coulomb_friction_V != 0.0) {
+        v_m -= e.coulomb_friction_V * std::tanh(motor_rate / kFrictionBand_rad_s);
+      }
+      const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
+      dx[kMotorAngle] = motor_rate;
+      dx[kMotorRate] = motor_acc;
+      m = {d.joint_per_motor * motor_angle, d.joint_per_motor * motor_rate,
+           d.joint_per_motor * motor_acc};
+    } else {
+      dx[kMotorAngle] = dx[kMotorRate] = 0.0;
+    }
+
+    // Gear-ratio error, then backlash between drive and joint.
+    m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
+    dx[kJointTravel] = 0.0;
+    if (e.backlash > 0.0) {
+      const double gap = m.position - s[kJointTravel];
+      const double half = 0.5 * e.backlash;
+      const bool engaged = (gap >= half && m.rate > 0.0) || (gap <= -half && m.rate < 0.0);
+      dx[kJointTravel] = engaged ? m.rate : 0.0;
+      m = {s[kJointTravel], dx[kJointTravel], engaged ? m.acc : 0.0};
+    }
+    m.position += d.start;
+    return m;
   }
 
   void derivative(double t, const State& x, const RateSegment* seg, State& dx) const {
     AxisMotion m[kAxisCount];
-    for (int a = 0; a < kAxisCount; ++a) {
-      double motor_acc = 0.0;
-      m[a] = axis_motion(a, t, seg[a], x, &motor_acc);
-      dx[2 * a] = x[2 * a + 1];
-      dx[2 * a + 1] = motor_acc;
-    }
+    for (int a = 0; a < kAxisCount; ++a) m[a] = axis_motion(a, t, seg[a], x, &dx[kAxisStates * a]);
+    const double cable_m = m[2].position + model_.effects.cable_length_offset_m;
     const JointKinematics q{m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
-                            m[1].acc,      m[2].position, m[2].rate, m[2].acc};
+                            m[1].acc,      cable_m,       m[2].rate, m[2].acc};
     const SwingState s{x[kSwingBase], x[kSwingBase + 1], x[kSwingBase + 2], x[kSwingBase + 3]};
     const SwingAcceleration acc = swing_acceleration(model_.geometry, model_.effects, q, s);
     dx[kSwingBase] = s.tangential_rate;
@@ -80,14 +145,27 @@ class RunDynamics {
     dx[kSwingBase + 3] = acc.radial;
   }
 
+  // Keeps the backlash state inside its gap despite the integrator's discrete steps.
+  void constrain(State& x) const {
+    for (int a = 0; a < kAxisCount; ++a) {
+      const AxisEffects& e = drive_[a].effects;
+      if (e.backlash <= 0.0) continue;
+      double* s = &x[kAxisStates * a];
+      const double drive = e.scale * (drive_[a].servo ? drive_[a].joint_per_motor * s[kMotorAngle]
+                                                      : s[kCommandDone]);
+      const double half = 0.5 * e.backlash;
+      s[kJointTravel] = std::clamp(s[kJointTravel], drive - half, drive + half);
+    }
+  }
+
   Sample sample(double t, const State& x, const JointCommands& commands) const {
     Sample out;
     out.t_s = t;
+    State derivative_scratch{};
     for (int a = 0; a < kAxisCount; ++a) {
-      const RateSegment seg = commands.axis[a].segment_at(t);
-      double motor_acc = 0.0;
-      const AxisMotion m = axis_motion(a, t, seg, x, &motor_acc);
-      out.cmd_rate[a] = seg.rate(t);
+      const AxisMotion m = axis_motion(a, t, delayed_segment(commands, a, t), x,
+                                       &derivative_scratch[kAxisStates * a]);
+      out.cmd_rate[a] = commands.axis[a].rate_at(t);
       out.joint[a] = m.position;
       out.joint_rate[a] = m.rate;
     }
@@ -96,34 +174,33 @@ class RunDynamics {
     return out;
   }
 
+  // The piece of axis a's command that the actuator sees at time t (after the transport delay).
+  RateSegment delayed_segment(const JointCommands& commands, int a, double t) const {
+    const double delay = drive_[a].effects.transport_delay_s;
+    RateSegment seg = commands.axis[a].segment_at(t - delay);
+    seg.t0_s += delay;
+    return seg;
+  }
+
+  double delay(int a) const { return drive_[a].effects.transport_delay_s; }
+
  private:
   const CraneModel& model_;
   AxisDrive drive_[kAxisCount];
 };
 
-// One classic fourth-order Runge-Kutta step.
-void rk4_step(const RunDynamics& dyn, double t, double h, const RateSegment* seg, State& x) {
-  State k1, k2, k3, k4, tmp;
-  dyn.derivative(t, x, seg, k1);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-  dyn.derivative(t + 0.5 * h, tmp, seg, k2);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-  dyn.derivative(t + 0.5 * h, tmp, seg, k3);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + h * k3[i];
-  dyn.derivative(t + h, tmp, seg, k4);
-  for (int i = 0; i < kStateSize; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-}
-
 bool all_finite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
-// Knot times of all axes inside (0, duration), sorted and without repeats.
-std::vector<double> command_knots(const JointCommands& commands, double duration_s) {
+// Times inside (0, duration) where some axis' delayed command has a knot, sorted, no repeats.
+std::vector<double> command_knots(const JointCommands& commands, const RunDynamics& dyn,
+                                  double duration_s) {
   std::vector<double> knots;
-  for (const RateProfile& p : commands.axis) {
-    for (double t : p.knot_times_s()) {
-      if (t > 0.0 && t < duration_s) knots.push_back(t);
+  for (int a = 0; a < kAxisCount; ++a) {
+    for (double t : commands.axis[a].knot_times_s()) {
+      const double t_seen = t + dyn.delay(a);
+      if (t_seen > 0.0 && t_seen < duration_s) knots.push_back(t_seen);
     }
   }
   std::sort(knots.begin(), knots.end());
@@ -131,11 +208,9 @@ std::vector<double> command_knots(const JointCommands& commands, double duration
   return knots;
 }
 
-}  // namespace
-
-SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,
-                          const StartConfiguration& start, const SimulationOptions& options,
-                          SampleSink& sink) {
+SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
+                           const StartConfiguration& start, const SimulationOptions& options,
+                           SampleSink& sink) {
   const RunDynamics dyn(model, start);
   const double sample_dt = 1.0 / options.sample_hz;
   const double h_nominal = sample_dt / std::ceil(sample_dt / options.max_step_s - 1e-9);
@@ -148,26 +223,36 @@ SimulationStatus simulate(const CraneModel& model, const JointCommands& commands
   const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
   x[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
   x[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
+  // A run starts at rest: a lagged command starts from the conditioned zero command.
+  for (int a = 0; a < kAxisCount; ++a) {
+    const AxisEffects& e = model.effects.axis[a];
+    if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+  }
 
   if (!sink.on_sample(dyn.sample(0.0, x, commands))) return SimulationStatus::stopped;
 
-  const std::vector<double> knots = command_knots(commands, options.duration_s);
+  const std::vector<double> knots = command_knots(commands, dyn, options.duration_s);
   std::size_t next_knot = 0;
   double t = 0.0;
   for (std::size_t k = 1; k < n_samples;) {
     const double t_sample = static_cast<double>(k) / options.sample_hz;
     while (next_knot < knots.size() && knots[next_knot] <= t + merge_s) ++next_knot;
-    const bool knot_first =
-        next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
+    const bool knot_first = next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
     const double t_stop = knot_first ? knots[next_knot] : t_sample;
 
-    // Within [t, t_stop] every axis is on one linear piece of its command.
+    // Within [t, t_stop] every axis sees one linear piece of its command.
     const double t_mid = 0.5 * (t + t_stop);
     RateSegment seg[kAxisCount];
-    for (int a = 0; a < kAxisCount; ++a) seg[a] = commands.axis[a].segment_at(t_mid);
+    for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn.delayed_segment(commands, a, t_mid);
+    const auto derivative = [&](double ts, const State& xs, State& dxs) {
+      dyn.derivative(ts, xs, seg, dxs);
+    };
     const int n_steps = std::max(1, static_cast<int>(std::ceil((t_stop - t) / h_nominal - 1e-6)));
     const double h = (t_stop - t) / n_steps;
-    for (int i = 0; i < n_steps; ++i) rk4_step(dyn, t + i * h, h, seg, x);
+    for (int i = 0; i < n_steps; ++i) {
+      detail::rk4_step(derivative, t + i * h, h, x);
+      dyn.constrain(x);
+    }
     t = t_stop;
     if (!all_finite(x)) return SimulationStatus::diverged;
 
@@ -179,6 +264,20 @@ SimulationStatus simulate(const CraneModel& model, const JointCommands& commands
     ++k;
   }
   return SimulationStatus::completed;
+}
+
+}  // namespace
+
+SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,
+                          const StartConfiguration& start, const SimulationOptions& options,
+                          SampleSink& sink) {
+  // Callers validate user input (api/); options like these are a programming error.
+  if (!(options.sample_hz > 0.0) || !(options.max_step_s > 0.0) || !(options.duration_s >= 0.0)) {
+    throw std::invalid_argument("simulate: sample_hz and max_step_s must be > 0, duration_s >= 0");
+  }
+  if (!detail::has_sensor_effects(model.effects)) return integrate(model, commands, start, options, sink);
+  detail::SensorStage sensor(model.effects, options.sample_hz, sink);
+  return integrate(model, commands, start, options, sensor);
 }
 
 namespace {

@@ -45,6 +45,25 @@ struct Actuators {
   ServoParams& of(Axis axis) { return servo[static_cast<int>(axis)]; }
 };
 
+// Effects on one axis' drive chain, for either actuator model. The chain, in order:
+//   command -> transport delay -> dead-band -> bias -> rate limit -> lag   (the conditioned command)
+//   -> actuator (servo or ideal) -> scale (gear-ratio error) -> backlash   (the joint)
+// Rates in joint units per second (rad/s for slew and luff, m/s of cable for hoist). Every
+// default leaves the chain exact.
+struct AxisEffects {
+  double transport_delay_s{0.0};  // the actuator acts on the command this much later
+  double deadband{0.0};           // |rate| below this is lost; beyond it the rate is reduced by it
+  double rate_bias{0.0};          // added to the commanded rate
+  double rate_max{kNoRateLimit};  // the conditioned command is clamped to [rate_min, rate_max]
+  double rate_min{-kNoRateLimit};
+  double lag_s{0.0};              // first-order lag of the conditioned command
+  double coulomb_friction_V{0.0};  // servo only: motor voltage lost to friction, against motion
+  double backlash{0.0};           // lost motion on reversal (rad or m)
+  double scale{1.0};              // joint motion per modeled actuator motion
+
+  static constexpr double kNoRateLimit = 1e300;
+};
+
 // Effects that every model can switch on. Zero means "absent".
 struct Effects {
   double initial_swing_tangential_rad{0.0};  // initial deflection from the rest direction
@@ -52,6 +71,14 @@ struct Effects {
   double wind_x_mps2{0.0};  // steady horizontal acceleration on the payload, world frame
   double wind_y_mps2{0.0};
   double swing_damping_per_s{0.0};  // linear damping of payload velocity relative to the boom tip
+  double aero_drag_per_m{0.0};      // quadratic drag: acceleration -k |v| v, v the payload velocity
+  double cable_length_offset_m{0.0};  // true cable length minus the measured hoist length
+  double sensor_offset_tangential_rad{0.0};  // added to the reported swing angles
+  double sensor_offset_radial_rad{0.0};
+  double sensor_delay_s{0.0};  // the swing sensor reports the swing this much late
+  std::array<AxisEffects, kAxisCount> axis{};  // indexed by Axis
+  const AxisEffects& of(Axis a) const { return axis[static_cast<int>(a)]; }
+  AxisEffects& of(Axis a) { return axis[static_cast<int>(a)]; }
 };
 
 struct CraneModel {
