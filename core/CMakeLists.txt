@@ -6,6 +6,8 @@ add_library(swingfree_core
   src/bang_coast_bang.cpp
   src/payload.cpp
   src/simulator.cpp
+  src/sensor_stage.cpp
+  src/payload_replay.cpp
   src/maneuver.cpp
   src/metrics.cpp
   src/plan_evaluation.cpp
