@@ -151,10 +151,10 @@ paths:
                     type: array
                     items:
                       type: object
-                      required: [name, description]
+                      required: [name, model]
                       properties:
                         name: {type: string}
-                        description: {type: string}
+                        model: {type: object, description: the full resolved model JSON}
   /healthz:
     get:
       summary: Liveness

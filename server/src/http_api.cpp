@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <ctime>
 
+#include "swingfree/api/json_reader.hpp"
+#include "swingfree/api/model_json.hpp"
 #include "swingfree/server/commands_csv.hpp"
 #include "swingfree/server/openapi_document.hpp"
 #include "swingfree/server/routes.hpp"
@@ -124,19 +126,6 @@ double number_param(const httplib::Request& req, const char* name, double lo, do
   return v;
 }
 
-json parse_body(const httplib::Request& req) {
-  try {
-    return json::parse(req.body);
-  } catch (const json::parse_error& e) {
-    // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep line and column.
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    throw HttpError(400, "invalid_json",
-                    "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)),
-                    "");
-  }
-}
-
 bool wants_csv(const httplib::Request& req) {
   if (req.has_param("format")) {
     const std::string format = req.get_param_value("format");
@@ -155,7 +144,7 @@ void HttpApi::install(httplib::Server& server) {
 
   const auto submit = [this](const httplib::Request& req, httplib::Response& res) {
     const double wait_s = number_param(req, "wait", 0, kMaxWait_s, 0);
-    const json canonical = solver_.canonicalize(parse_body(req));
+    const json canonical = solver_.canonicalize(api::parse_json_text(req.body));
     const std::string request_text = canonical.dump();
     // The solver version is part of the key: a new solver never serves an old result.
     const std::string key = sha256_hex(solver_.version() + "\n" + request_text);
@@ -228,8 +217,12 @@ void HttpApi::install(httplib::Server& server) {
     res.set_content(job_json(*c.job).dump(), kJson);
   };
 
-  const auto list_models = [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(solver_.model_presets().dump(), kJson);
+  const auto list_models = [](const httplib::Request&, httplib::Response& res) {
+    json models = json::array();
+    for (const std::string& name : api::preset_names()) {
+      models.push_back({{"name", name}, {"model", api::model_to_json(api::preset_model(name))}});
+    }
+    res.set_content(json{{"models", models}}.dump(), kJson);
   };
 
   const auto healthz = [](const httplib::Request&, httplib::Response& res) {
@@ -286,8 +279,9 @@ void HttpApi::install(httplib::Server& server) {
           std::rethrow_exception(ep);
         } catch (const HttpError& e) {
           set_error(res, e.status, e.code, e.what(), e.path);
-        } catch (const RequestError& e) {
-          set_error(res, 400, e.code(), e.what(), e.path());
+        } catch (const api::InputError& e) {
+          res.status = 400;
+          res.set_content(api::error_json(e).dump(), kJson);
         } catch (const QueueFull& e) {
           res.set_header("Retry-After", std::to_string(e.retry_after_s()));
           set_error(res, 503, "queue_full", e.what(), "");

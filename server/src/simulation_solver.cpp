@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 
+#include "swingfree/api/json_reader.hpp"
+#include "swingfree/api/model_json.hpp"
+#include "swingfree/api/start_configuration.hpp"
 #include "swingfree/core/bang_coast_bang.hpp"
 #include "swingfree/core/payload.hpp"
 #include "swingfree/core/simulator.hpp"
@@ -17,75 +19,35 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kPresets[] = {"paper-servo", "paper-ideal"};
 constexpr const char* kAxes[] = {"slew", "luff", "hoist"};
+constexpr const char* kRateNames[] = {"slew_rate", "luff_rate", "hoist_rate"};
+constexpr double kMaxDuration_s = 60.0;
 constexpr double kMaxSimulatedDuration_s = 1e5;
 
-std::string join(const std::string& path, const std::string& field) {
-  return path.empty() ? field : path + "." + field;
-}
-
-// Rejects fields outside `allowed`, naming the first unknown one.
-void check_fields(const json& object, const std::string& path,
-                  std::initializer_list<const char*> allowed) {
-  for (const auto& [name, value] : object.items()) {
-    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; })) {
-      throw RequestError("unknown_field", "unknown field '" + name + "'", join(path, name));
-    }
-  }
-}
-
-const json& require_object(const json& parent, const std::string& path, const char* name) {
-  const auto it = parent.find(name);
-  if (it == parent.end()) {
-    throw RequestError("missing_field", std::string("missing field '") + name + "'",
-                       join(path, name));
-  }
-  if (!it->is_object()) {
-    throw RequestError("wrong_type", std::string("'") + name + "' must be an object",
-                       join(path, name));
-  }
-  return *it;
-}
-
-// A finite number in [lo, hi] (open at an end where open_lo/open_hi), or fallback when absent.
-double number_field(const json& parent, const std::string& path, const char* name, double lo,
-                    double hi, bool open_lo, bool open_hi, const double* fallback) {
-  const std::string field_path = join(path, name);
-  const auto it = parent.find(name);
-  if (it == parent.end()) {
-    if (fallback) return *fallback;
-    throw RequestError("missing_field", std::string("missing field '") + name + "'", field_path);
-  }
-  if (!it->is_number()) {
-    throw RequestError("wrong_type", std::string("'") + name + "' must be a number", field_path);
-  }
-  const double v = it->get<double>();
-  const bool below = open_lo ? !(v > lo) : !(v >= lo);
-  const bool above = open_hi ? !(v < hi) : !(v <= hi);
-  if (!std::isfinite(v) || below || above) {
-    char range[64];
-    std::snprintf(range, sizeof range, "%s%g, %g%s", open_lo ? "(" : "[", lo, hi,
-                  open_hi ? ")" : "]");
-    throw RequestError("out_of_range",
-                       std::string("'") + name + "' must be finite and in " + range, field_path);
-  }
-  return v;
+// An option in (lo, hi] (or [lo, hi] when closed_lo), else out_of_range naming it.
+double option(const api::JsonObjectReader& options, const char* key, double lo, double hi,
+              bool closed_lo, double fallback) {
+  const double v = options.number(key).value_or(fallback);
+  if ((closed_lo ? v >= lo : v > lo) && v <= hi) return v;
+  char message[128];
+  std::snprintf(message, sizeof message, "must be in %s%g, %g], got %g", closed_lo ? "[" : "(",
+                lo, hi, v);
+  throw api::InputError(api::error_code::out_of_range, message, options.path_of(key));
 }
 
 double quantize(double value, double step) { return std::round(value / step) * step; }
 
-// start/end: angles quantized to 0.01 deg, cable length to 1 mm.
+// Validated, then angles quantized to 0.01 deg and the cable length to 1 mm.
 json configuration(const json& body, const char* name) {
-  const json& c = require_object(body, "", name);
-  check_fields(c, name, {"slew", "luff", "hoist"});
-  return {{"slew", quantize(number_field(c, name, "slew", -720, 720, false, false, nullptr), 0.01)},
-          {"luff", quantize(number_field(c, name, "luff", 0, 90, true, true, nullptr), 0.01)},
-          {"hoist", quantize(number_field(c, name, "hoist", 0, 100, true, false, nullptr), 0.001)}};
-}
-
-CraneModel preset(const std::string& name) {
-  return name == "paper-ideal" ? paper_ideal_model() : paper_servo_model();
+  const auto it = body.find(name);
+  if (it == body.end()) {
+    throw api::InputError(api::error_code::missing_field,
+                          std::string("missing field '") + name + "'", name);
+  }
+  const StartConfiguration c = api::start_configuration_from_json(*it, name);
+  return {{"slew", quantize(rad_to_deg(c.slew_rad), 0.01)},
+          {"luff", quantize(rad_to_deg(c.luff_rad), 0.01)},
+          {"hoist", quantize(c.cable_m, 0.001)}};
 }
 
 double to_si(int axis, double user_value) {
@@ -133,40 +95,28 @@ class ResultSink : public SampleSink {
 std::string SimulationSolver::version() const { return "simulate-bcb-1"; }
 
 json SimulationSolver::canonicalize(const json& body) const {
-  if (!body.is_object()) throw RequestError("wrong_type", "the request must be an object", "");
-  check_fields(body, "", {"start", "end", "model", "options"});
+  const api::JsonObjectReader request(body, "", {"start", "end", "model", "options"});
   json canonical = {{"start", configuration(body, "start")}, {"end", configuration(body, "end")}};
   if (canonical["start"] == canonical["end"]) {
-    throw RequestError("out_of_range", "start and end are the same configuration", "end");
+    throw api::InputError(api::error_code::out_of_range,
+                          "start and end are the same configuration", "end");
   }
-
-  std::string model = "paper-servo";
-  if (const auto it = body.find("model"); it != body.end()) {
-    const bool known = it->is_string() && std::any_of(std::begin(kPresets), std::end(kPresets),
-                                                      [&](const char* p) { return *it == p; });
-    if (!known) {
-      throw RequestError(it->is_string() ? "out_of_range" : "wrong_type",
-                         "'model' must be one of \"paper-servo\", \"paper-ideal\"", "model");
-    }
-    model = it->get<std::string>();
-  }
-  canonical["model"] = model;
+  const json* model_json = request.find("model");
+  const CraneModel model = api::model_from_json(model_json ? *model_json : json("paper-servo"),
+                                                "model");
+  canonical["model"] = api::model_to_json(model);
 
   const json empty = json::object();
-  const auto opt_it = body.find("options");
-  if (opt_it != body.end() && !opt_it->is_object()) {
-    throw RequestError("wrong_type", "'options' must be an object", "options");
-  }
-  const json& options = opt_it != body.end() ? *opt_it : empty;
-  check_fields(options, "options", {"max_duration", "sample_hz", "simulated_duration"});
-  const double default_tf = 5.0, default_hz = 100.0;
-  const double tf = number_field(options, "options", "max_duration", 0, 60, true, false, &default_tf);
-  const double hz = number_field(options, "options", "sample_hz", 1, 1000, false, false, &default_hz);
+  const json* options_json = request.find("options");
+  const api::JsonObjectReader options(options_json ? *options_json : empty, "options",
+                                      {"max_duration", "sample_hz", "simulated_duration"});
+  const double tf = option(options, "max_duration", 0, kMaxDuration_s, false, 5.0);
+  const double hz = option(options, "sample_hz", 1, 1000, true, 100.0);
   // Default: the maneuver plus four pendulum periods, the seed paper's residual window.
   const double window_s =
-      tf + 4 * pendulum_period_s(preset(model).geometry, canonical["start"]["hoist"].get<double>());
-  const double duration = number_field(options, "options", "simulated_duration", tf,
-                                       kMaxSimulatedDuration_s, false, false, &window_s);
+      tf + 4 * pendulum_period_s(model.geometry, canonical["start"]["hoist"].get<double>());
+  const double duration =
+      option(options, "simulated_duration", tf, kMaxSimulatedDuration_s, true, window_s);
   canonical["options"] = {{"max_duration", tf}, {"sample_hz", hz}, {"simulated_duration", duration}};
   return canonical;
 }
@@ -174,15 +124,11 @@ json SimulationSolver::canonicalize(const json& body) const {
 json SimulationSolver::solve(const json& request, const ProgressFn& progress,
                              const StopFn& should_stop) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const CraneModel model = preset(request["model"].get<std::string>());
+  const CraneModel model = api::model_from_json(request["model"], "model");
   const json& options = request["options"];
   const double tf = options["max_duration"].get<double>();
   const double hz = options["sample_hz"].get<double>();
-
-  StartConfiguration start;
-  start.slew_rad = deg_to_rad(request["start"]["slew"].get<double>());
-  start.luff_rad = deg_to_rad(request["start"]["luff"].get<double>());
-  start.cable_m = request["start"]["hoist"].get<double>();
+  const StartConfiguration start = api::start_configuration_from_json(request["start"], "start");
   const double pulse_s = std::min(pendulum_period_s(model.geometry, start.cable_m), tf / 2);
 
   JointCommands commands;
@@ -203,14 +149,13 @@ json SimulationSolver::solve(const json& request, const ProgressFn& progress,
   const SimulationStatus status = simulate(model, commands, start, sim, sink);
 
   json cmd = {{"sample_hz", hz}, {"t", json::array()}};
-  const char* rate_names[] = {"slew_rate", "luff_rate", "hoist_rate"};
-  for (const char* n : rate_names) cmd[n] = json::array();
+  for (const char* n : kRateNames) cmd[n] = json::array();
   const long samples = std::lround(tf * hz);
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) / hz;
     cmd["t"].push_back(t);
     for (int a = 0; a < kAxisCount; ++a) {
-      cmd[rate_names[a]].push_back(to_user(a, commands.axis[a].rate_at(t)));
+      cmd[kRateNames[a]].push_back(to_user(a, commands.axis[a].rate_at(t)));
     }
   }
 
@@ -237,14 +182,6 @@ json SimulationSolver::solve(const json& request, const ProgressFn& progress,
             {"stop_reason", stop_reason},
             {"evaluations", 1},
             {"wall_time_s", wall_s}}}};
-}
-
-json SimulationSolver::model_presets() const {
-  return {{"models",
-           {{{"name", "paper-servo"},
-             {"description", "the seed paper's 1/16-scale boom crane with its joint servos"}},
-            {{"name", "paper-ideal"},
-             {"description", "the same crane with ideal actuators (joint = integral of command)"}}}}};
 }
 
 }  // namespace swingfree::server

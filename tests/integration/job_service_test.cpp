@@ -30,7 +30,6 @@ class GateSolver : public ManeuverSolver {
     if (fail) throw std::runtime_error("boom");
     return {{"request", request}, {"solver", {{"evaluations", 17}}}};
   }
-  nlohmann::json model_presets() const override { return {{"models", nlohmann::json::array()}}; }
 
   std::atomic<int> solves{0}, running{0};
   std::atomic<bool> released{false}, fail{false};

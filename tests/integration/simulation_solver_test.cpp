@@ -18,10 +18,10 @@ void expect_error(json body, const std::string& code, const std::string& path,
   try {
     SimulationSolver().canonicalize(body);
     FAIL() << "accepted " << body.dump();
-  } catch (const RequestError& e) {
-    EXPECT_EQ(e.code(), code);
-    EXPECT_EQ(e.path(), path);
-    EXPECT_EQ(e.what(), message);
+  } catch (const api::InputError& e) {
+    EXPECT_EQ(e.code, code);
+    EXPECT_EQ(e.path, path);
+    EXPECT_EQ(e.message, message);
   }
 }
 
@@ -38,35 +38,49 @@ TEST(SimulationSolver, CanonicalFormQuantizesAndFillsDefaults) {
   // Default simulated span: max_duration + 4 periods of a 1 m pendulum, 2*pi*sqrt(1/9.81).
   EXPECT_NEAR(c["options"]["simulated_duration"].get<double>(), 5.0 + 8.0 * 3.14159265 / 3.1320919,
               1e-6);
-  json no_model = a;
-  no_model.erase("model");
-  EXPECT_EQ(s.canonicalize(no_model)["model"], "paper-servo");
+  // The model is resolved: the same physics spelled differently gives the same canonical form,
+  // one changed parameter a different one.
+  json named = a, object = a, changed = a, absent = a;
+  named["model"] = "paper-servo";
+  object["model"] = {{"preset", "paper-servo"}};
+  changed["model"] = {{"geometry", {{"boom_length", 2.38}}}};
+  absent.erase("model");
+  EXPECT_EQ(s.canonicalize(named).dump(), s.canonicalize(object).dump());
+  EXPECT_EQ(s.canonicalize(named).dump(), s.canonicalize(absent).dump());
+  EXPECT_NE(s.canonicalize(named).dump(), s.canonicalize(changed).dump());
+  EXPECT_EQ(s.canonicalize(changed)["model"]["geometry"]["boom_length"], 2.38);
 }
 
 TEST(SimulationSolver, ErrorsNameTheField) {
   json r = request();
   r["start"]["luff"] = 95;
-  expect_error(r, "out_of_range", "start.luff", "'luff' must be finite and in (0, 90)");
+  expect_error(r, "out_of_range", "start.luff", "must be in (0, 90) deg, got 95 deg");
   r = request();
   r["start"]["hoist"] = "1.0";
-  expect_error(r, "wrong_type", "start.hoist", "'hoist' must be a number");
+  expect_error(r, "wrong_type", "start.hoist", "expected a number, got a string");
   r = request();
   r.erase("end");
   expect_error(r, "missing_field", "end", "missing field 'end'");
   r = request();
   r["options"] = {{"sample_rate", 10}};
-  expect_error(r, "unknown_field", "options.sample_rate", "unknown field 'sample_rate'");
+  expect_error(r, "unknown_field", "options.sample_rate",
+               "unknown field 'sample_rate' (known fields: max_duration, sample_hz, "
+               "simulated_duration)");
   r = request();
-  r["start"]["slew"] = std::numeric_limits<double>::infinity();
-  expect_error(r, "out_of_range", "start.slew", "'slew' must be finite and in [-720, 720]");
+  r["options"] = {{"max_duration", 61}};
+  expect_error(r, "out_of_range", "options.max_duration", "must be in (0, 60], got 61");
+  r = request();
+  r["options"] = {{"max_duration", 5}, {"simulated_duration", 4}};
+  expect_error(r, "out_of_range", "options.simulated_duration",
+               "must be in [5, 100000], got 4");
   r = request();
   r["model"] = "paper-crane";
-  expect_error(r, "out_of_range", "model",
-               "'model' must be one of \"paper-servo\", \"paper-ideal\"");
+  expect_error(r, "invalid_value", "model",
+               "unknown preset \"paper-crane\" (presets: paper-servo, paper-ideal)");
   r = request();
   r["end"] = r["start"];
   expect_error(r, "out_of_range", "end", "start and end are the same configuration");
-  expect_error(json::array(), "wrong_type", "", "the request must be an object");
+  expect_error(json::array(), "wrong_type", "", "expected an object, got an array");
 }
 
 // Ideal actuators integrate the command exactly, so the joints end where asked, and the

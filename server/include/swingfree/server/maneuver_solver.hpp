@@ -5,27 +5,13 @@
 
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "swingfree/api/input_error.hpp"
+
 namespace swingfree::server {
-
-// A request the solver refuses, with the wire error's fields: a machine-readable code
-// (`wrong_type`, `missing_field`, `out_of_range`, `unknown_field`, ...), a message, and the path
-// of the offending field (`start.luff`, `options.sample_hz`; empty for the whole body).
-class RequestError : public std::runtime_error {
- public:
-  RequestError(std::string code, const std::string& message, std::string path)
-      : std::runtime_error(message), code_(std::move(code)), path_(std::move(path)) {}
-  const std::string& code() const { return code_; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string code_;
-  std::string path_;
-};
 
 // Progress of a running solve: fraction done in 0..1 and model evaluations so far.
 using ProgressFn = std::function<void(double fraction, std::int64_t evaluations)>;
@@ -41,7 +27,7 @@ class ManeuverSolver {
 
   // Validates a request body and returns its canonical form: every default filled in, the model
   // resolved to its full parameter set, start and end quantized, so that two requests with the
-  // same physics give byte-identical dumps. Throws RequestError.
+  // same physics give byte-identical dumps. Throws api::InputError naming the offending field.
   virtual nlohmann::json canonicalize(const nlohmann::json& body) const = 0;
 
   // Computes the maneuver for a canonical request. Must call should_stop at least every 100 ms
@@ -50,9 +36,6 @@ class ManeuverSolver {
   // Throws std::exception on failure; its what() becomes the job's error.
   virtual nlohmann::json solve(const nlohmann::json& canonical_request,
                                const ProgressFn& progress, const StopFn& should_stop) = 0;
-
-  // The model presets a request may name: {"models": [{"name", "description", ...}]}.
-  virtual nlohmann::json model_presets() const = 0;
 };
 
 }  // namespace swingfree::server

@@ -6,7 +6,7 @@
 //
 // Request (every field but start and end optional):
 //   {"start": {"slew": deg, "luff": deg, "hoist": m}, "end": {...},
-//    "model": "paper-servo" | "paper-ideal",
+//    "model": preset name or model JSON (docs/model-json.md), default "paper-servo",
 //    "options": {"max_duration": s, "sample_hz": Hz, "simulated_duration": s}}
 // Each axis moves end - start with a bang-coast-bang profile ending at max_duration whose two
 // pulses last one pendulum period each (at most half of max_duration).
@@ -22,7 +22,6 @@ class SimulationSolver : public ManeuverSolver {
   nlohmann::json canonicalize(const nlohmann::json& body) const override;
   nlohmann::json solve(const nlohmann::json& canonical_request, const ProgressFn& progress,
                        const StopFn& should_stop) override;
-  nlohmann::json model_presets() const override;
 };
 
 }  // namespace swingfree::server
