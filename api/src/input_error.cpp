@@ -22,6 +22,4 @@ nlohmann::json error_json(const InputError& error) {
   return {{"error", {{"code", error.code}, {"message", error.message}, {"path", error.path}}}};
 }
 
-std::string describe(const InputError& error) { return error.what(); }
-
 }  // namespace swingfree::api

@@ -26,6 +26,7 @@ inline constexpr const char* io_error = "io_error";              // a file canno
 
 class InputError : public std::runtime_error {
  public:
+  // what() is "path: message", or the message alone when the path is empty.
   // path: where the problem is, e.g. "actuators.slew.km" (JSON, dots between keys, [i] for array
   // elements) or "line 7, column cmd_luff_rate" (CSV); empty for the document as a whole.
   InputError(std::string code, std::string message, std::string path);
@@ -37,8 +38,5 @@ class InputError : public std::runtime_error {
 
 // The wire form {"error": {"code": ..., "message": ..., "path": ...}}.
 nlohmann::json error_json(const InputError& error);
-
-// "path: message", or the message alone when the path is empty.
-std::string describe(const InputError& error);
 
 }  // namespace swingfree::api
