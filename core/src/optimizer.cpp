@@ -247,7 +247,13 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     }
     search.set_time_limit(limit);
     search.forget_feasible();
+    // Warm starts: the current plan compressed in time (the same box point), else the current
+    // plan itself where it fits under the new limit.
     search.polish(current.x);
+    if (!search.found_feasible() && !search.must_stop()) {
+      const ManeuverPlan plan = search.encoding().decode(current.x.data(), current.time_limit_s);
+      search.polish(search.encoding().encode(plan, limit));
+    }
     if (search.found_feasible()) {
       current = search.best_feasible();
       current_duration = search.best_feasible_duration_s();
