@@ -28,7 +28,6 @@ void run(benchmark::State& state, Objective objective) {
     benchmark::DoNotOptimize(res.duration_s);
   }
   state.counters["evaluations"] = res.solver.evaluations;
-  state.counters["maneuver_s"] = res.duration_s;
   state.counters["residual_pct"] = res.metrics_servo.max_residual_fraction_pct();
 }
 
