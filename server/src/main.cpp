@@ -55,6 +55,8 @@ int run(const swingfree::server::ServerConfig& config) {
   httplib::Server http;
   http.new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
   http.set_keep_alive_max_count(10000);
+  // Without TCP_NODELAY, Nagle's algorithm and delayed ACKs add ~40 ms to small responses.
+  http.set_tcp_nodelay(true);
   swingfree::server::HttpApi api(store, jobs, *solver, metrics);
   api.install(http);
 
