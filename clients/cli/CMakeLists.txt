@@ -4,6 +4,10 @@ add_executable(swingfree
   cli_args.cpp
   cli_io.cpp
   simulate_command.cpp
+  request_command.cpp
+  service_client.cpp
 )
 target_include_directories(swingfree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swingfree PRIVATE swingfree::api swingfree::core)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(swingfree PRIVATE swingfree::api swingfree::core PkgConfig::HTTPLIB)

@@ -9,7 +9,9 @@
 
 // X(name, one-line summary)
 #define SWINGFREE_SUBCOMMANDS(X) \
-  X(simulate, "simulate a crane run from joint-rate commands or a bang-coast-bang spec")
+  X(simulate, "simulate a crane run from joint-rate commands or a bang-coast-bang spec") \
+  X(request, "submit an optimization request to a swingfree-server (remote)")            \
+  X(job, "show or cancel a job of a swingfree-server (remote)")
 
 namespace swingfree::cli {
 
