@@ -135,6 +135,60 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
+  /v1/simulate:
+    post:
+      summary: Simulate a command history on a model
+      description: >
+        Synchronous and bounded (duration x sample_hz <= 100000 samples). Commands come as
+        command CSV text (t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate; s, deg/s, deg/s, m/s) or a
+        bang-coast-bang spec. The answer is the run log: JSON with one array per run-log column,
+        or with `Accept: text/csv` / `format=csv` the run-log CSV.
+      parameters:
+        - name: format
+          in: query
+          required: false
+          schema: {type: string, enum: [json, csv], default: json}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [start]
+              additionalProperties: false
+              properties:
+                model:
+                  oneOf:
+                    - {type: string}
+                    - {type: object}
+                start: {$ref: '#/components/schemas/Configuration'}
+                commands_csv: {type: string}
+                bcb:
+                  type: object
+                  description: per axis {tp1, tp2, tf, dist} (s, s, s, deg or m)
+                duration: {type: number, exclusiveMinimum: 0, description: s}
+                sample_hz: {type: number, minimum: 1, maximum: 1000, default: 100}
+      responses:
+        '200':
+          description: The run log.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status, samples, run]
+                properties:
+                  status: {type: string, enum: [completed, diverged]}
+                  samples: {type: integer}
+                  run:
+                    type: object
+                    description: >
+                      t, cmd_slew_rate, cmd_luff_rate, cmd_hoist_rate, slew, luff, hoist,
+                      swing_tangential, swing_radial; each an array (s, deg/s, deg/s, m/s, deg,
+                      deg, m, deg, deg)
+            text/csv:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/TooLarge'}
   /v1/models:
     get:
       summary: Model presets a request may name

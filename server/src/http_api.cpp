@@ -13,6 +13,7 @@
 #include "swingfree/server/openapi_document.hpp"
 #include "swingfree/server/routes.hpp"
 #include "swingfree/server/sha256.hpp"
+#include "swingfree/server/simulate_endpoint.hpp"
 
 namespace swingfree::server {
 
@@ -217,6 +218,12 @@ void HttpApi::install(httplib::Server& server) {
     res.set_content(job_json(*c.job).dump(), kJson);
   };
 
+  const auto simulate = [](const httplib::Request& req, httplib::Response& res) {
+    const bool csv = wants_csv(req);
+    const SimulateResponse out = simulate_endpoint(api::parse_json_text(req.body), csv);
+    res.set_content(out.body, out.content_type);
+  };
+
   const auto list_models = [](const httplib::Request&, httplib::Response& res) {
     json models = json::array();
     for (const std::string& name : api::preset_names()) {
@@ -253,6 +260,7 @@ void HttpApi::install(httplib::Server& server) {
       case RouteId::get_maneuver: h = get_maneuver; break;
       case RouteId::get_job: h = get_job; break;
       case RouteId::cancel_job: h = cancel_job; break;
+      case RouteId::simulate: h = simulate; break;
       case RouteId::list_models: h = list_models; break;
       case RouteId::healthz: h = healthz; break;
       case RouteId::readyz: h = readyz; break;

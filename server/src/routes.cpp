@@ -9,6 +9,7 @@ const std::vector<Route>& routes() {
       {RouteId::get_maneuver, "GET", "/v1/maneuvers/{key}", "/v1/maneuvers/([^/]+)"},
       {RouteId::get_job, "GET", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
       {RouteId::cancel_job, "DELETE", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
+      {RouteId::simulate, "POST", "/v1/simulate", "/v1/simulate"},
       {RouteId::list_models, "GET", "/v1/models", "/v1/models"},
       {RouteId::healthz, "GET", "/healthz", "/healthz"},
       {RouteId::readyz, "GET", "/readyz", "/readyz"},

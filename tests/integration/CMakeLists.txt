@@ -16,7 +16,7 @@ gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 foreach(scenario
     submit_poll_done single_flight restart_serves_cache kill9_mid_job
     kill9_keeps_acknowledged_jobs cancel queue_full job_timeout bad_input
-    documents_and_listing command_line)
+    documents_and_listing simulate command_line)
   add_test(NAME integration.${scenario}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.sh ${scenario} $<TARGET_FILE:swingfree-server>
             ${PROJECT_SOURCE_DIR}/api/openapi.yaml)

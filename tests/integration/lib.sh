@@ -65,12 +65,13 @@ kill9_server() {
 request() {
   local method=$1 path=$2
   shift 2
-  curl -s --max-time 30 -o "$WORK/body" -w '%{http_code}' -X "$method" "$@" "$BASE$path"
+  curl -s --max-time 30 -o "$WORK/body" -w '%{http_code}' -X "$method" \
+    -H 'Content-Type: application/json' "$@" "$BASE$path"
 }
 
 # submit JSON [query]: POST /v1/maneuvers; prints the status.
 submit() {
-  request POST "/v1/maneuvers${2:-}" -H 'Content-Type: application/json' --data-binary "$1"
+  request POST "/v1/maneuvers${2:-}" --data-binary "$1"
 }
 
 body() { cat "$WORK/body"; }

@@ -233,6 +233,39 @@ scenario_documents_and_listing() {
     || fail "request counter: $(grep requests_total "$WORK/body")"
 }
 
+# Ideal actuators integrate the command: a bang-coast-bang slew of 20 deg ends exactly 20 deg on.
+scenario_simulate() {
+  start_server
+  local bcb='{"model":"paper-ideal","start":{"slew":10,"luff":45,"hoist":1},"bcb":{"slew":{"tp1":1,"tp2":1,"tf":4,"dist":20}},"duration":6}'
+  expect_status "$(request POST /v1/simulate --data-binary "$bcb")" 200 "simulate bcb"
+  [[ "$(field .status)" == completed && "$(field .samples)" == 601 ]] || fail "run: $(field '.status, .samples')"
+  jq -e '(.run.slew[-1] - 30 | fabs) < 1e-9 and (.run.luff[-1] - 45 | fabs) < 1e-9' "$WORK/body" > /dev/null \
+    || fail "ideal slew does not end at 30 deg: $(field '.run.slew[-1]')"
+  expect_status "$(request POST '/v1/simulate?format=csv' --data-binary "$bcb")" 200 "simulate CSV"
+  [[ "$(head -1 "$WORK/body")" == t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate,slew,luff,hoist,swing_tangential,swing_radial ]] \
+    || fail "run-log header: $(head -1 "$WORK/body")"
+  [[ "$(wc -l < "$WORK/body")" == 602 ]] || fail "CSV rows"
+  # The command columns of that run, fed back as commands_csv, reproduce it.
+  local csv
+  csv=$(cut -d, -f1-4 "$WORK/body" | jq -Rs .)
+  cp "$WORK/body" "$WORK/bcb_run.csv"
+  expect_status "$(request POST '/v1/simulate?format=csv' --data-binary "{\"model\":\"paper-ideal\",\"start\":{\"slew\":10,\"luff\":45,\"hoist\":1},\"commands_csv\":$csv,\"duration\":6}")" 200 "simulate commands_csv"
+  # Equal to the CSV's 9 significant digits (the rates are rounded there), so within 1e-6.
+  local diff
+  diff=$(paste -d, "$WORK/body" "$WORK/bcb_run.csv" | awk -F, 'NR > 1 {
+      for (i = 1; i <= 9; i++) { d = $i - $(i + 9); if (d < 0) d = -d; if (d > m) m = d } }
+      END { printf "%.3g", m }')
+  awk -v d="$diff" 'BEGIN { exit !(d < 1e-6) }' || fail "replayed commands differ by $diff"
+  [[ "$(wc -l < "$WORK/body")" == 602 ]] || fail "replayed CSV rows"
+  local start='"start":{"slew":10,"luff":45,"hoist":1}'
+  expect_status "$(request POST /v1/simulate --data-binary "{$start}")" 400 "no commands"
+  [[ "$(field .error.path)" == commands_csv ]] || fail "path: $(body)"
+  expect_status "$(request POST /v1/simulate --data-binary "{$start,\"commands_csv\":\"t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate\\n0,1,0,0\\n0.1,x,0,0\\n\"}")" 400 "bad CSV cell"
+  [[ "$(field .error.path)" == "commands_csv: line 3, column cmd_slew_rate" ]] || fail "CSV path: $(body)"
+  expect_status "$(request POST /v1/simulate --data-binary "{$start,\"bcb\":{\"slew\":{\"tp1\":1,\"tp2\":1,\"tf\":4,\"dist\":20}},\"duration\":5000}")" 400 "unbounded run"
+  [[ "$(field .error.path)" == duration ]] || fail "duration path: $(body)"
+}
+
 scenario_command_line() {
   "$SERVER_BIN" --help | grep -q '^usage: swingfree-server' || fail "--help"
   local out

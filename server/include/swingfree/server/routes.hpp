@@ -14,6 +14,7 @@ enum class RouteId {
   get_maneuver,
   get_job,
   cancel_job,
+  simulate,
   list_models,
   healthz,
   readyz,
