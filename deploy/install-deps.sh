@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev libcpp-httplib-dev
-          nlohmann-json3-dev libsqlite3-dev sqlite3 libgtest-dev libbenchmark-dev curl)
+          nlohmann-json3-dev libsqlite3-dev sqlite3 libgtest-dev libbenchmark-dev curl jq)
 if [[ "${1:-}" == "--bench" ]]; then packages+=(wrk); fi
 
 missing=()
