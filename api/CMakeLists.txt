@@ -1,5 +1,6 @@
-# swingfree::api — the wire format: model JSON, BCB specs, start configurations and run-log CSV,
-# converting user units (deg, deg/s) to the core's SI units. Errors are api::InputError.
+# swingfree::api — the wire format: model JSON, BCB specs, start configurations, run-log CSV and
+# the optimizer's request/result JSON, converting user units (deg, deg/s) to the core's SI units.
+# Errors are api::InputError.
 add_library(swingfree_api
   src/input_error.cpp
   src/json_reader.cpp
@@ -10,6 +11,8 @@ add_library(swingfree_api
   src/run_log_csv.cpp
   src/bcb_json.cpp
   src/start_configuration.cpp
+  src/maneuver_json.cpp
+  src/maneuver_result_json.cpp
 )
 add_library(swingfree::api ALIAS swingfree_api)
 target_include_directories(swingfree_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@ add_executable(api_tests
   run_log_csv_test.cpp
   bcb_json_test.cpp
   start_configuration_test.cpp
+  maneuver_json_test.cpp
 )
 target_compile_definitions(api_tests PRIVATE
   SWINGFREE_API_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
