@@ -5,3 +5,11 @@ foreach(scenario help preset model_file negative_start bcb reproduce bad_csv bad
                    ${PROJECT_SOURCE_DIR}/tests/unit/api/fixtures)
   set_tests_properties(cli.simulate.${scenario} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# `swingfree optimize`: result JSON, command CSV replayed by simulate, determinism, SIGINT, errors.
+foreach(scenario help commands_csv deterministic cancel bad_request)
+  add_test(NAME cli.optimize.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_test.sh ${scenario} $<TARGET_FILE:swingfree>
+                   ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(cli.optimize.${scenario} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# End-to-end tests of `swingfree optimize`, one scenario per CTest entry:
+#   optimize_test.sh SCENARIO PATH/TO/swingfree EXAMPLES_DIR
+set -euo pipefail
+
+scenario=$1
+swingfree=$2
+examples=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect_error "message part" args...: exit code 2, the message on stderr, no output file.
+expect_error() {
+  local part=$1; shift
+  local rc=0
+  "$swingfree" "$@" >stdout.txt 2>stderr.txt || rc=$?
+  [[ $rc -eq 2 ]] || fail "exit code $rc (want 2) for: $* ; stderr: $(cat stderr.txt)"
+  grep -qF -- "$part" stderr.txt || fail "stderr lacks '$part' for: $* ; got: $(cat stderr.txt)"
+  [[ ! -e out.json ]] || fail "a failed run left out.json"
+  echo "ok: $(cat stderr.txt)"
+}
+
+# near A B TOL
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+
+# residual_fractions RUN.CSV TF WINDOW_END: the tangential and radial residual swing fractions in %
+# (max |swing| in (tf, window end] over max |swing| in [0, tf]), computed from the run log alone.
+residual_fractions() {
+  awk -F, -v tf="$2" -v we="$3" 'NR > 1 {
+      e1 = $8 < 0 ? -$8 : $8; e2 = $9 < 0 ? -$9 : $9
+      if ($1 <= tf) { if (e1 > p1) p1 = e1; if (e2 > p2) p2 = e2 }
+      else if ($1 <= we + 1e-9) { if (e1 > r1) r1 = e1; if (e2 > r2) r2 = e2 }
+    } END { printf "%.6f %.6f\n", 100 * r1 / p1, 100 * r2 / p2 }' "$1"
+}
+
+case $scenario in
+  help)
+    "$swingfree" --help | grep -q '^  optimize ' || fail "--help lists no optimize"
+    "$swingfree" optimize --help >help.txt
+    for word in --request --out --commands-csv min_time deg/s Ctrl-C; do
+      grep -qF -- "$word" help.txt || fail "optimize --help lacks $word"
+    done
+    ;;
+
+  commands_csv)
+    # The paper case (servo, saturation allowed, min_time): the command CSV, simulated by
+    # `swingfree simulate`, reproduces the metrics the result predicts on the servo model.
+    "$swingfree" optimize --request "$examples/paper_request.json" --out m.json \
+      --commands-csv cmd.csv 2>stderr.txt
+    grep -q 'maneuver; on the servo model residual' stderr.txt || fail "no summary on stderr"
+    [[ $(head -1 cmd.csv) == "t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate" ]] || fail "CSV header"
+    [[ $(jq '.commands.t | length' m.json) -eq $(($(wc -l <cmd.csv) - 1)) ]] || fail "CSV rows"
+    [[ $(jq -r '.request.objective' m.json) == min_time ]] || fail "request not echoed"
+    [[ $(jq -r '.solver.version' m.json) == swingfree-opt/* ]] || fail "solver version"
+    "$swingfree" simulate --model paper-servo --commands cmd.csv --start 0,65,1 --out run.csv
+    tf=$(jq '.duration_s' m.json)
+    window=$(awk -v tf="$tf" 'BEGIN { printf "%.9f", tf + 4 * 2 * 3.14159265358979 * sqrt(1 / 9.81) }')
+    read -r tang rad < <(residual_fractions run.csv "$tf" "$window")
+    want_tang=$(jq '.metrics.servo.residual_fraction_tangential_pct' m.json)
+    want_rad=$(jq '.metrics.servo.residual_fraction_radial_pct' m.json)
+    echo "simulated CSV: $tang % / $rad %; predicted: $want_tang % / $want_rad %"
+    near "$tang" "$want_tang" 0.05 || fail "tangential residual $tang % vs predicted $want_tang %"
+    near "$rad" "$want_rad" 0.05 || fail "radial residual $rad % vs predicted $want_rad %"
+    # The issue's min_time targets, on the simulated run: <= 1 % and the joints within 0.1 deg.
+    awk -v a="$tang" -v b="$rad" 'BEGIN { exit !(a <= 1 && b <= 1) }' || fail "residual above 1 %"
+    last=$(tail -1 run.csv)
+    slew=$(cut -d, -f5 <<<"$last"); luff=$(cut -d, -f6 <<<"$last")
+    near "$slew" 40 0.1 || fail "slew ends at $slew deg"
+    near "$luff" 35 0.1 || fail "luff ends at $luff deg"
+    near "$slew" "$(jq '40 + .metrics.servo.final_joint_error.slew_deg' m.json)" 0.01 ||
+      fail "slew end $slew deg differs from the predicted final error"
+    ;;
+
+  deterministic)
+    # Same request, same result (apart from the wall time); --out - writes stdout.
+    "$swingfree" optimize --request "$examples/paper_request.json" --out a.json 2>/dev/null
+    "$swingfree" optimize --request "$examples/paper_request.json" --out - 2>/dev/null >b.json
+    cmp <(jq -S 'del(.solver.wall_time_s)' a.json) <(jq -S 'del(.solver.wall_time_s)' b.json) ||
+      fail "two runs of one request differ"
+    ;;
+
+  cancel)
+    # A slow request (robust, 2 kHz samples); SIGINT cancels it and nothing is written.
+    jq '.options += {"sample_hz": 2000, "max_duration": 8, "robust_cable_length": [0.9, 1.1]}' \
+      "$examples/paper_request.json" >slow.json
+    "$swingfree" optimize --request slow.json --out out.json --commands-csv out.csv \
+      2>stderr.txt &
+    pid=$!
+    sleep 1
+    kill -INT "$pid"
+    rc=0
+    wait "$pid" || rc=$?
+    [[ $rc -eq 130 ]] || fail "exit code $rc after SIGINT (want 130); stderr: $(cat stderr.txt)"
+    grep -q 'cancelled after' stderr.txt || fail "no cancel message: $(cat stderr.txt)"
+    [[ -z $(ls) || $(ls) == $'slow.json\nstderr.txt' ]] || fail "files left: $(ls)"
+    ;;
+
+  bad_request)
+    req() { echo "$1" >req.json; }
+    base='"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}'
+    req "{$base, \"speed\": 3}"
+    expect_error "req.json: speed: unknown field 'speed'" optimize --request req.json --out out.json
+    req '{"start": {"slew": 0, "luff": 95, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}}'
+    expect_error "req.json: start.luff: must be in (0, 90) deg, got 95 deg" \
+      optimize --request req.json --out out.json
+    req '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 0, "luff": 65, "hoist": 1}}'
+    expect_error "req.json: end: equals start" optimize --request req.json --out out.json
+    req "{$base, \"options\": {\"max_duration\": 2}}"
+    expect_error "req.json: options.max_duration: 2.000 s is below" \
+      optimize --request req.json --out out.json
+    req "{$base, \"options\": {\"residual_tolerance_pct\": -1}}"
+    expect_error "req.json: options.residual_tolerance_pct: must be > 0 %" \
+      optimize --request req.json --out out.json
+    req "{$base, \"objective\": \"fast\"}"
+    expect_error "req.json: objective: must be one of \"residual\", \"min_time\"" \
+      optimize --request req.json --out out.json
+    req "{$base, \"model\": {\"geometry\": {\"boom_lenght\": 2}}}"
+    expect_error "req.json: model.geometry.boom_lenght: unknown field" \
+      optimize --request req.json --out out.json
+    req '{"start": {"slew": 0, "luff": NaN'
+    expect_error "req.json: start.luff: invalid JSON" optimize --request req.json --out out.json
+    expect_error "--request: cannot open 'nope.json'" optimize --request nope.json --out out.json
+    expect_error "--out: required option is missing" optimize --request req.json
+    ;;
+
+  *)
+    fail "unknown scenario $scenario"
+    ;;
+esac
+echo "PASS $scenario"
