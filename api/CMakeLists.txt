@@ -11,6 +11,7 @@ add_library(swingfree_api
   src/run_log_csv.cpp
   src/bcb_json.cpp
   src/start_configuration.cpp
+  src/grid_json.cpp
   src/maneuver_json.cpp
   src/maneuver_result_json.cpp
 )

@@ -19,6 +19,8 @@ add_library(swingfree_server_lib
   src/routes.cpp
   src/http_api.cpp
   src/simulation_solver.cpp
+  src/solver_registry.cpp
+  src/optimizer_solver.cpp
   src/simulate_endpoint.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )

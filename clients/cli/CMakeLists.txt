@@ -3,12 +3,15 @@ add_executable(swingfree
   main.cpp
   cli_args.cpp
   cli_io.cpp
+  interrupt.cpp
   simulate_command.cpp
   optimize_command.cpp
   request_command.cpp
+  precompute_command.cpp
   service_client.cpp
 )
 target_include_directories(swingfree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swingfree PRIVATE swingfree::api swingfree::core PkgConfig::HTTPLIB)
+target_link_libraries(swingfree PRIVATE swingfree::server swingfree::storage swingfree::api swingfree::core
+  PkgConfig::HTTPLIB)

@@ -12,7 +12,8 @@
   X(simulate, "simulate a crane run from joint-rate commands or a bang-coast-bang spec") \
   X(optimize, "optimize a swing-free maneuver from a request JSON file")                 \
   X(request, "submit an optimization request to a swingfree-server (remote)")            \
-  X(job, "show or cancel a job of a swingfree-server (remote)")
+  X(job, "show or cancel a job of a swingfree-server (remote)")                         \
+  X(precompute, "compute a grid of maneuvers into a maneuver database (offline)")
 
 namespace swingfree::cli {
 

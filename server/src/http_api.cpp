@@ -12,7 +12,7 @@
 #include "swingfree/server/commands_csv.hpp"
 #include "swingfree/server/openapi_document.hpp"
 #include "swingfree/server/routes.hpp"
-#include "swingfree/server/sha256.hpp"
+#include "swingfree/server/solver_registry.hpp"
 #include "swingfree/server/simulate_endpoint.hpp"
 
 namespace swingfree::server {
@@ -147,8 +147,7 @@ void HttpApi::install(httplib::Server& server) {
     const double wait_s = number_param(req, "wait", 0, kMaxWait_s, 0);
     const json canonical = solver_.canonicalize(api::parse_json_text(req.body));
     const std::string request_text = canonical.dump();
-    // The solver version is part of the key: a new solver never serves an old result.
-    const std::string key = sha256_hex(solver_.version() + "\n" + request_text);
+    const std::string key = maneuver_key(solver_, request_text);
     if (auto cached = store_.find_maneuver(key)) {
       metrics_.count_cache(true);
       res.set_content(maneuver_body(*cached), kJson);

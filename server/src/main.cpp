@@ -6,41 +6,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <thread>
-#include <utility>
 
 #include "swingfree/server/http_api.hpp"
 #include "swingfree/server/server_config.hpp"
-#include "swingfree/server/simulation_solver.hpp"
+#include "swingfree/server/solver_registry.hpp"
 
 namespace {
 
 using swingfree::server::ManeuverSolver;
-
-// Selectable solvers; the first is the default. The optimizer's adapter goes first once it
-// exists; "simulate" stays for tests that need jobs of controllable length.
-const std::vector<std::pair<std::string, std::function<std::unique_ptr<ManeuverSolver>()>>>&
-solver_registry() {
-  static const std::vector<
-      std::pair<std::string, std::function<std::unique_ptr<ManeuverSolver>()>>>
-      registry = {
-          {"simulate", [] { return std::make_unique<swingfree::server::SimulationSolver>(); }},
-      };
-  return registry;
-}
 
 // HTTP connections served at once: keep-alive clients each hold a thread, and `?wait=` blocks one.
 constexpr std::size_t kHttpThreads = 32;
 
 int run(const swingfree::server::ServerConfig& config) {
   namespace fs = std::filesystem;
-  std::unique_ptr<ManeuverSolver> solver;
-  for (const auto& [name, make] : solver_registry()) {
-    if (name == config.solver) solver = make();
-  }
+  const std::unique_ptr<ManeuverSolver> solver = swingfree::server::make_solver(config.solver);
   const std::size_t workers =
       config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency());
 
@@ -93,8 +76,7 @@ int run(const swingfree::server::ServerConfig& config) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> names;
-  for (const auto& entry : solver_registry()) names.push_back(entry.first);
+  const std::vector<std::string>& names = swingfree::server::solver_names();
   const std::vector<std::string> args(argv + 1, argv + argc);
   std::optional<swingfree::server::ServerConfig> config;
   try {

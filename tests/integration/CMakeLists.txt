@@ -22,3 +22,11 @@ foreach(scenario
             ${PROJECT_SOURCE_DIR}/api/openapi.yaml)
   set_tests_properties(integration.${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
 endforeach()
+
+# The real optimizer behind the service, `swingfree precompute` and `swingfree request`.
+foreach(scenario optimizer_end_to_end precompute_resume precompute_bad_grid)
+  add_test(NAME integration.${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimizer_scenarios.sh ${scenario}
+            $<TARGET_FILE:swingfree-server> $<TARGET_FILE:swingfree> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(integration.${scenario} PROPERTIES TIMEOUT 600 LABELS integration)
+endforeach()

@@ -26,11 +26,11 @@ fail() {
   exit 1
 }
 
-# start_server [extra options...]: starts the server (simulation solver, port 0) and waits until
-# /readyz answers 200.
+# start_server [extra options...]: starts the server (port 0; the solver is $SOLVER, by default
+# the simulation stand-in whose jobs take a controllable time) and waits until /readyz answers 200.
 start_server() {
   : > "$WORK/server.out"
-  "$SERVER_BIN" --host 127.0.0.1 --port 0 --db "$DB" --solver simulate "$@" \
+  "$SERVER_BIN" --host 127.0.0.1 --port 0 --db "$DB" --solver "${SOLVER:-simulate}" "$@" \
     > "$WORK/server.out" 2>> "$WORK/server.err" &
   SERVER_PID=$!
   local port=""

@@ -19,7 +19,7 @@ struct ServerConfig {
   std::size_t workers{0};                 // --workers, SWINGFREE_WORKERS; 0 = the core count
   std::size_t queue_limit{64};            // --queue-limit, SWINGFREE_QUEUE_LIMIT
   double job_timeout_s{300.0};            // --job-timeout, SWINGFREE_JOB_TIMEOUT
-  std::string solver{"simulate"};         // --solver, SWINGFREE_SOLVER
+  std::string solver;                     // --solver, SWINGFREE_SOLVER; default: first registered
 };
 
 // A bad option or environment value; the message names it and says why.

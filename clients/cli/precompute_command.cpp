@@ -1,0 +1,195 @@
+// `swingfree precompute`: computes a grid of maneuvers offline, on N threads, into the database
+// that swingfree-server serves from. Resumable: maneuvers already in the database are skipped,
+// and each one is committed as soon as it is computed, so Ctrl-C loses nothing finished.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "cli_args.hpp"
+#include "cli_io.hpp"
+#include "interrupt.hpp"
+#include "subcommands.hpp"
+#include "swingfree/api/grid_json.hpp"
+#include "swingfree/api/json_reader.hpp"
+#include "swingfree/server/solver_registry.hpp"
+#include "swingfree/storage/connection_pool.hpp"
+#include "swingfree/storage/maneuver_store.hpp"
+
+namespace swingfree::cli {
+
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+const CommandSpec& precompute_spec() {
+  static const CommandSpec spec{
+      "precompute",
+      "Compute a grid of maneuvers into a maneuver database (the one swingfree-server reads).",
+      {
+          {"grid", "FILE", "grid JSON: start/end ranges per axis x option sets (docs/cli.md)",
+           true},
+          {"db", "FILE", "SQLite maneuver database, created if missing", true},
+          {"jobs", "N", "worker threads; default: the number of cores"},
+          {"solver", "NAME", "the solver, as swingfree-server's --solver; default: its default"},
+      },
+      "Every request of the grid is validated before anything is computed. Maneuvers already\n"
+      "in the database are skipped, so an interrupted run resumes where it stopped; each\n"
+      "maneuver is committed when it is done, so Ctrl-C loses only the ones in progress.\n"
+      "Progress: a bar with rate and ETA on a terminal, plain lines otherwise.\n"
+      "Exit codes: 0 all done, 2 bad grid or options, 1 some maneuvers failed, 130 interrupted.\n\n"
+      "Example:\n"
+      "  swingfree precompute --grid examples/grid.json --db data/maneuvers.db --jobs 2\n"};
+  return spec;
+}
+
+std::int64_t unix_now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Task {
+  std::string key;
+  std::string request;  // canonical request text
+};
+
+// Progress of the whole run on stderr.
+class GridProgress {
+ public:
+  explicit GridProgress(std::size_t total)
+      : total_(total), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
+
+  void update(std::size_t done, std::size_t failed) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double rate = elapsed_s > 0 ? static_cast<double>(done + failed) / elapsed_s : 0.0;
+    const double eta_s = rate > 0 ? static_cast<double>(total_ - done - failed) / rate : 0.0;
+    const double fraction = total_ ? static_cast<double>(done + failed) / total_ : 1.0;
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(fraction * kWidth);
+      std::fprintf(stderr, "\r[%.*s%.*s] %zu/%zu %5.1f %%  %.2f/s  ETA %.0f s%s   ", filled,
+                   "##############################", kWidth - filled,
+                   "..............................", done + failed, total_, 100 * fraction, rate,
+                   eta_s, failed ? "  (failures!)" : "");
+    } else if (done + failed == total_ || elapsed_s - last_line_s_ >= 5.0) {
+      last_line_s_ = elapsed_s;
+      std::fprintf(stderr, "precompute: %zu/%zu done (%zu failed), %.2f/s, ETA %.0f s\n",
+                   done + failed, total_, failed, rate, eta_s);
+    }
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (terminal_) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::size_t total_;
+  bool terminal_;
+  Clock::time_point start_;
+  double last_line_s_{0.0};
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+int run_precompute(std::span<const std::string> argv) {
+  const ParsedArgs args = parse_args(precompute_spec(), argv);
+  if (args.help_requested()) {
+    std::cout << help_text(precompute_spec());
+    return 0;
+  }
+  const std::string grid_file = *args.get("grid");
+  const std::string solver_name = args.get("solver").value_or(server::solver_names().front());
+  std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (auto text = args.get("jobs")) {
+    const double n = parse_number(*text, "--jobs");
+    if (n < 1 || n > 256 || n != static_cast<double>(static_cast<int>(n))) {
+      throw api::InputError(api::error_code::invalid_option, "must be a whole number in [1, 256]",
+                            "--jobs");
+    }
+    jobs = static_cast<std::size_t>(n);
+  }
+  const std::unique_ptr<server::ManeuverSolver> solver = server::make_solver(solver_name);
+  if (!solver) {
+    throw api::InputError(api::error_code::invalid_option, "unknown solver '" + solver_name + "'",
+                          "--solver");
+  }
+
+  // Expand and validate every request before computing anything.
+  const std::vector<json> requests = with_source(grid_file, [&] {
+    return api::expand_grid(api::parse_json_text(read_text_file(grid_file, "--grid")));
+  });
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const std::string request_text =
+        with_source(grid_file + ": request " + std::to_string(i + 1) + " " + requests[i].dump(),
+                    [&] { return solver->canonicalize(requests[i]).dump(); });
+    tasks.push_back({server::maneuver_key(*solver, request_text), request_text});
+  }
+
+  storage::ConnectionPool pool(*args.get("db"), jobs + 1);
+  storage::ManeuverStore store(pool);
+  std::vector<Task> todo;
+  std::size_t present = 0;
+  for (Task& t : tasks) {
+    const bool duplicate = std::any_of(todo.begin(), todo.end(),
+                                       [&](const Task& other) { return other.key == t.key; });
+    if (duplicate) continue;
+    if (store.find_maneuver(t.key)) {
+      ++present;
+    } else {
+      todo.push_back(std::move(t));
+    }
+  }
+  std::fprintf(stderr, "precompute: %zu requests, %zu already in %s, %zu to compute on %zu threads\n",
+               requests.size(), present, args.get("db")->c_str(), todo.size(), jobs);
+
+  const InterruptGuard interrupt_guard;
+  GridProgress progress(todo.size());
+  std::atomic<std::size_t> next{0}, done{0}, failed{0};
+  std::mutex error_mutex;
+  std::string first_error;
+  const auto worker = [&] {
+    while (!interrupted()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= todo.size()) return;
+      try {
+        const json result = solver->solve(json::parse(todo[i].request), [](double, std::int64_t) {},
+                                          [] { return interrupted(); });
+        if (interrupted()) return;  // a stopped solve is not a result
+        store.put_maneuver({todo[i].key, todo[i].request, result.dump(), unix_now_ms(),
+                            solver->version()});
+        ++done;
+      } catch (const std::exception& e) {
+        if (interrupted()) return;
+        ++failed;
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (first_error.empty()) first_error = todo[i].request + ": " + e.what();
+      }
+      progress.update(done.load(), failed.load());
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < std::min(jobs, todo.size()); ++k) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  progress.finish();
+
+  std::fprintf(stderr, "precompute: %zu computed, %zu failed, %zu already present; database has %lld maneuvers\n",
+               done.load(), failed.load(), present,
+               static_cast<long long>(store.count_maneuvers()));
+  if (!first_error.empty()) std::fprintf(stderr, "precompute: first failure: %s\n", first_error.c_str());
+  if (interrupted()) {
+    std::fprintf(stderr, "precompute: interrupted; run the same command again to resume\n");
+    return kInterruptedExitCode;
+  }
+  return failed.load() ? 1 : 0;
+}
+
+}  // namespace swingfree::cli
