@@ -29,6 +29,7 @@ void run(benchmark::State& state, Objective objective) {
   }
   state.counters["evaluations"] = res.solver.evaluations;
   state.counters["residual_pct"] = res.metrics_servo.max_residual_fraction_pct();
+  state.counters["duration_s"] = res.duration_s;
 }
 
 void BM_OptimizeResidual(benchmark::State& state) { run(state, Objective::residual); }

@@ -172,14 +172,37 @@ ManeuverMetrics MetricsSink::result() const {
   return out;
 }
 
+namespace {
+// Forwards samples to a MetricsSink and ends the run once the stop rule decides it.
+class StoppableMetricsSink final : public SampleSink {
+ public:
+  StoppableMetricsSink(MetricsSink& inner, double command_end_s, const MetricsStop& stop)
+      : inner_(inner), command_end_s_(command_end_s), stop_(stop) {}
+  bool on_sample(const Sample& s) override {
+    if (!inner_.on_sample(s)) return false;
+    return s.t_s <= command_end_s_ || !stop_(inner_.result());
+  }
+
+ private:
+  MetricsSink& inner_;
+  double command_end_s_;
+  const MetricsStop& stop_;
+};
+}  // namespace
+
 ManeuverMetrics evaluate_maneuver(const CraneModel& model, const JointCommands& commands,
                                   const StartConfiguration& start, const MetricsSpec& spec,
-                                  double sample_hz) {
+                                  double sample_hz, const MetricsStop& stop) {
   MetricsSink sink(model, commands, start, spec);
   SimulationOptions options;
   options.sample_hz = sample_hz;
   options.duration_s = spec.window_end_s + 1.0 / sample_hz;
-  simulate(model, commands, start, options, sink);
+  if (stop) {
+    StoppableMetricsSink stoppable(sink, spec.command_end_s, stop);
+    simulate(model, commands, start, options, stoppable);
+  } else {
+    simulate(model, commands, start, options, sink);
+  }
   return sink.result();
 }
 

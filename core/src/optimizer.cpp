@@ -84,6 +84,11 @@ class Search {
   // Drops the best feasible plan, so that the next time limit collects its own.
   void forget_feasible() { best_feasible_ = Candidate{}; }
 
+  // Trials whose cost is sure to exceed `cut_above` (and, for min_time, that are sure to be
+  // infeasible) stop simulating there and return a lower bound above it: all that a ranking of
+  // the best few needs. A local polish needs exact costs: kDivergedCost turns cutting off.
+  void set_cut(double cut_above) { cut_above_ = cut_above; }
+
   double cost(const double* x) {
     const ManeuverPlan plan = encoding_.decode(x, time_limit_s_);
     const double c = r_.objective == Objective::residual ? residual_cost(plan)
@@ -97,10 +102,10 @@ class Search {
     return c;
   }
 
-  detail::LocalOutcome polish(const std::vector<double>& x0) {
+  detail::LocalOutcome polish(const std::vector<double>& x0, int max_evaluations) {
     detail::LocalSearch search;
     search.algorithm = kLocalAlgorithm;
-    search.max_evaluations = settings_.local_max_evaluations;
+    search.max_evaluations = max_evaluations;
     return detail::minimize_in_unit_box(
         search, x0, [this](const double* x) { return cost(x); },
         [this] { return must_stop(); });
@@ -111,37 +116,62 @@ class Search {
   // unlike Γ compares lengths whose swing during the maneuver differs (and is what is reported).
   double residual_cost(const ManeuverPlan& plan) const {
     const bool robust = cables_.size() > 1;
+    const auto value = [robust](const ManeuverMetrics& m) {
+      return robust ? m.max_residual_fraction_pct() : m.residual_cost_rad_s;
+    };
     double worst = 0.0;
+    const MetricsStop stop = [&](const ManeuverMetrics& so_far) {
+      return std::max(worst, value(so_far)) > cut_above_;
+    };
     for (double cable : cables_) {
-      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable);
+      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable, stop);
+      const double bound = std::max(worst, value(m));
+      if (!m.completed && bound > cut_above_) return std::min(bound, kDivergedCost);
       if (!m.completed || !std::isfinite(m.residual_cost_rad_s)) return kDivergedCost;
-      worst = std::max(worst, robust ? m.max_residual_fraction_pct() : m.residual_cost_rad_s);
+      worst = std::max(worst, value(m));
     }
     return worst;
   }
 
-  // Sum of squared constraint ratios (residual fractions over their tolerance, joint errors
-  // held from one period after tf to the window end over theirs); feasible when every ratio is
-  // at most 1. Holding, not just ending, on target: a slew that creeps onto its target only at
-  // the window end is not done at tf (docs/optimizer.md).
-  double constraint_cost(const ManeuverPlan& plan, const double* x) {
-    double sum = 0.0, worst_ratio = 0.0;
+  // Sum of squared constraint ratios of one run (residual fractions over their tolerance, joint
+  // errors held from one period after tf to the window end over theirs), and the largest ratio.
+  // Both only grow while the run streams past tf.
+  void add_constraint_ratios(const ManeuverMetrics& m, double* sum, double* worst_ratio) const {
     const double tol[kAxisCount] = {r_.position_tolerance_rad, r_.position_tolerance_rad,
                                     r_.cable_tolerance_m};
+    double ratios[2 + kAxisCount] = {
+        m.residual_fraction_tangential_pct / r_.residual_tolerance_pct,
+        m.residual_fraction_radial_pct / r_.residual_tolerance_pct};
+    for (int a = 0; a < kAxisCount; ++a) {
+      ratios[2 + a] = std::max(m.held_joint_error[a], std::abs(m.final_joint_error[a])) / tol[a];
+    }
+    for (double q : ratios) {
+      *sum += q * q;
+      *worst_ratio = std::max(*worst_ratio, q);
+    }
+  }
+
+  // min_time's cost: the sum of squared constraint ratios over the design cable lengths;
+  // feasible when every ratio is at most 1. Holding, not just ending, on target: a slew that
+  // creeps onto its target only at the window end is not done at tf (docs/optimizer.md).
+  double constraint_cost(const ManeuverPlan& plan, const double* x) {
+    double sum = 0.0, worst_ratio = 0.0;
+    const MetricsStop stop = [&](const ManeuverMetrics& so_far) {
+      // Cut only what is already infeasible: feasibility is decided exactly.
+      double partial = sum, partial_worst = 0.0;
+      add_constraint_ratios(so_far, &partial, &partial_worst);
+      return partial > cut_above_ && partial_worst > 1.0;
+    };
     for (double cable : cables_) {
-      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable);
+      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable, stop);
+      double partial = sum, partial_worst = 0.0;
+      add_constraint_ratios(m, &partial, &partial_worst);
+      if (!m.completed && partial > cut_above_ && partial_worst > 1.0) {
+        return std::min(partial, kDivergedCost);
+      }
       if (!m.completed) return kDivergedCost;
-      double ratios[2 + kAxisCount] = {
-          m.residual_fraction_tangential_pct / r_.residual_tolerance_pct,
-          m.residual_fraction_radial_pct / r_.residual_tolerance_pct};
-      for (int a = 0; a < kAxisCount; ++a) {
-        ratios[2 + a] = std::max(m.held_joint_error[a], std::abs(m.final_joint_error[a])) / tol[a];
-      }
-      for (double q : ratios) {
-        if (!std::isfinite(q)) return kDivergedCost;
-        sum += q * q;
-        worst_ratio = std::max(worst_ratio, q);
-      }
+      add_constraint_ratios(m, &sum, &worst_ratio);
+      if (!std::isfinite(sum)) return kDivergedCost;
     }
     if (worst_ratio <= 1.0 && sum < best_feasible_.cost) {
       found_feasible_ = true;
@@ -166,6 +196,7 @@ class Search {
   bool found_feasible_{false};
   Candidate best_feasible_{};
   double best_feasible_duration_s_{0.0};
+  double cut_above_{kDivergedCost};
 };
 
 // Global phase: the paper seeds and Halton points, best first.
@@ -184,10 +215,17 @@ std::vector<Candidate> rank_start_points(Search& search, const ManeuverRequest& 
     halton_point(k, n, c.x.data());
     points.push_back(std::move(c));
   }
+  // Only the best `polished_starts` are used: a point is cut once it cannot be among them.
+  const std::size_t kept = static_cast<std::size_t>(std::max(1, settings.polished_starts));
+  std::vector<double> best_costs;  // the lowest costs so far, ascending, at most `kept`
   for (Candidate& c : points) {
     if (search.must_stop()) break;
+    search.set_cut(best_costs.size() < kept ? kDivergedCost : best_costs.back());
     c.cost = search.cost(c.x.data());
+    best_costs.insert(std::upper_bound(best_costs.begin(), best_costs.end(), c.cost), c.cost);
+    if (best_costs.size() > kept) best_costs.pop_back();
   }
+  search.set_cut(kDivergedCost);
   std::stable_sort(points.begin(), points.end(),
                    [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   return points;
@@ -202,7 +240,7 @@ Candidate minimize_residual(Search& search, const ManeuverRequest& r,
   nlopt_result best_status = NLOPT_SUCCESS;
   const int polished = std::min<int>(settings.polished_starts, static_cast<int>(starts.size()));
   for (int i = 0; i < polished && !search.must_stop(); ++i) {
-    const detail::LocalOutcome out = search.polish(starts[i].x);
+    const detail::LocalOutcome out = search.polish(starts[i].x, settings.local_max_evaluations);
     if (out.cost < best.cost) {
       best = {out.x, out.cost, r.max_duration_s};
       best_status = out.status;
@@ -227,7 +265,7 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
                   !search.must_stop();
        ++i) {
     if (i >= settings.polished_starts) break;
-    search.polish(starts[i].x);
+    search.polish(starts[i].x, settings.local_max_evaluations);
   }
   if (!search.found_feasible()) {
     *feasible = false;
@@ -249,10 +287,10 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     search.forget_feasible();
     // Warm starts: the current plan compressed in time (the same box point), else the current
     // plan itself where it fits under the new limit.
-    search.polish(current.x);
+    search.polish(current.x, settings.step_max_evaluations);
     if (!search.found_feasible() && !search.must_stop()) {
       const ManeuverPlan plan = search.encoding().decode(current.x.data(), current.time_limit_s);
-      search.polish(search.encoding().encode(plan, limit));
+      search.polish(search.encoding().encode(plan, limit), settings.step_max_evaluations);
     }
     if (search.found_feasible()) {
       current = search.best_feasible();

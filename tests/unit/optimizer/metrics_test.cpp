@@ -125,5 +125,35 @@ TEST(Metrics, SinkStopsTheRunAtTheWindowEnd) {
   EXPECT_TRUE(sink.result().completed);
 }
 
+TEST(Metrics, StopRuleEndsTheRunOnceItDecidesWithLowerBoundsSoFar) {
+  // The free pendulum again: Γ grows by about θ0 · 2/π per second. A rule that stops once Γ
+  // exceeds half its full-window value ends the run halfway, with every running figure a lower
+  // bound of the full run's; it is never asked before tf.
+  CraneModel model = paper_ideal_model();
+  model.effects.initial_swing_tangential_rad = 0.01;
+  const StartConfiguration start = at(0, 45, 1.0);
+  const BangCoastBang b{1.0, 1.0, 3.0, deg_to_rad(2.0)};
+  const JointCommands c = slew_command(b);
+  const MetricsSpec spec = make_metrics_spec(model, b.tf_s, at(2, 45, 1.0), 1.0,
+                                             deg_to_rad(0.1), 0.002);
+  const ManeuverMetrics full = evaluate_maneuver(model, c, start, spec, 100.0);
+  ASSERT_TRUE(full.completed);
+  int asked = 0;
+  const ManeuverMetrics cut =
+      evaluate_maneuver(model, c, start, spec, 100.0, [&](const ManeuverMetrics& so_far) {
+        ++asked;
+        return so_far.residual_cost_rad_s > 0.5 * full.residual_cost_rad_s;
+      });
+  EXPECT_FALSE(cut.completed);
+  EXPECT_GT(cut.residual_cost_rad_s, 0.5 * full.residual_cost_rad_s);
+  EXPECT_LT(cut.residual_cost_rad_s, 0.6 * full.residual_cost_rad_s);
+  // Asked about half of the window's samples: from tf on (asking from t = 0 would add 300).
+  const double window_samples = (spec.window_end_s - spec.command_end_s) * 100.0;
+  EXPECT_NEAR(asked, 0.5 * window_samples, 0.1 * window_samples);
+  EXPECT_EQ(cut.peak_swing_tangential_rad, full.peak_swing_tangential_rad);
+  EXPECT_LE(cut.residual_amplitude_tangential_rad, full.residual_amplitude_tangential_rad);
+  EXPECT_LE(cut.held_joint_error[0], full.held_joint_error[0]);
+}
+
 }  // namespace
 }  // namespace swingfree

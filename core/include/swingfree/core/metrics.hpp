@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 
 #include "swingfree/core/crane_model.hpp"
 #include "swingfree/core/rate_profile.hpp"
@@ -96,9 +97,15 @@ class MetricsSink final : public SampleSink {
   double settle_candidate_s_{0.0};  // NaN while the latest residual sample is out of tolerance
 };
 
+// Asked after every sample past tf with the metrics so far (running maxima and Γ, which only
+// grow from there on); true ends the run there. Lets a search drop a trial as soon as the
+// metrics already decide it, without simulating the rest of the window.
+using MetricsStop = std::function<bool(const ManeuverMetrics& so_far)>;
+
 // Simulates the commands from `start` to just past the spec's window end and returns the metrics.
+// With `stop`, the run may end early: the metrics are then those so far, with completed false.
 ManeuverMetrics evaluate_maneuver(const CraneModel& model, const JointCommands& commands,
                                   const StartConfiguration& start, const MetricsSpec& spec,
-                                  double sample_hz);
+                                  double sample_hz, const MetricsStop& stop = {});
 
 }  // namespace swingfree

@@ -17,7 +17,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/1";
+inline constexpr const char* kSolverVersion = "swingfree-opt/2";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -28,9 +28,10 @@ using ProgressCallback = std::function<bool(double fraction, int evaluations)>;
 struct OptimizerSettings {
   int global_samples{40};         // Halton points besides the paper seeds
   int polished_starts{3};         // best start points polished locally
-  int local_max_evaluations{250};  // per local polish
+  int local_max_evaluations{200};  // per local polish
   int max_evaluations{4000};       // over all phases
   double min_time_resolution_s{0.005};  // min_time stops once its time step is below this
+  int step_max_evaluations{80};  // per min_time continuation polish (one shortening step)
 };
 
 struct SolverInfo {
