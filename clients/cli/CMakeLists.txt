@@ -6,6 +6,9 @@ add_executable(swingfree
   interrupt.cpp
   simulate_command.cpp
   optimize_command.cpp
+  reproduce_command.cpp
+  paper_experiment.cpp
+  svg_plot.cpp
   request_command.cpp
   precompute_command.cpp
   service_client.cpp

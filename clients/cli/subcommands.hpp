@@ -11,6 +11,7 @@
 #define SWINGFREE_SUBCOMMANDS(X) \
   X(simulate, "simulate a crane run from joint-rate commands or a bang-coast-bang spec") \
   X(optimize, "optimize a swing-free maneuver from a request JSON file")                 \
+  X(reproduce, "reproduce the seed paper's experiment (Tables 4-7, Figs 5-8, report)")  \
   X(request, "submit an optimization request to a swingfree-server (remote)")            \
   X(job, "show or cancel a job of a swingfree-server (remote)")                         \
   X(precompute, "compute a grid of maneuvers into a maneuver database (offline)")

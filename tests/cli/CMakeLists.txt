@@ -13,3 +13,8 @@ foreach(scenario help commands_csv deterministic cancel bad_request)
                    ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(cli.optimize.${scenario} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# `swingfree reproduce`: the paper's 2x2 experiment pinned with tolerances (four optimizations).
+add_test(NAME cli.reproduce COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.sh
+                                    $<TARGET_FILE:swingfree>)
+set_tests_properties(cli.reproduce PROPERTIES TIMEOUT 300)
