@@ -1,15 +1,15 @@
 // `swingfree optimize`: one maneuver optimization from a request JSON file, written as the result
 // JSON and optionally as a command CSV for `swingfree simulate --commands`. Progress on stderr;
-// Ctrl-C cancels and writes nothing.
+// Ctrl-C or SIGTERM cancels and writes nothing.
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
+#include "interrupt.hpp"
 #include "subcommands.hpp"
 #include "swingfree/api/maneuver_json.hpp"
 #include "swingfree/api/maneuver_result_json.hpp"
@@ -19,25 +19,6 @@
 namespace swingfree::cli {
 
 namespace {
-
-// Exit code of a run cancelled by SIGINT (128 + the signal number, the shell convention).
-constexpr int kCancelledExitCode = 128 + SIGINT;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
-
-// Routes SIGINT to a flag while it lives; the optimizer's progress callback polls the flag.
-class InterruptGuard {
- public:
-  InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) { g_interrupted = 0; }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int);
-};
 
 // Optimization progress on stderr: on a terminal one line rewritten at most ten times a second,
 // otherwise a plain line for every tenth of the evaluation budget.
@@ -96,9 +77,9 @@ const CommandSpec& optimize_spec() {
            "also write the command history as CSV (t,cmd_slew_rate,cmd_luff_rate,"
            "cmd_hoist_rate in s, deg/s, deg/s, m/s), usable by 'swingfree simulate --commands'"},
       },
-      "Progress goes to stderr. Ctrl-C cancels within milliseconds and writes nothing (exit\n"
-      "code 130). Exit codes: 0 ok, 2 bad input (the message names the field), 1 internal\n"
-      "error.\n\n"
+      "Progress goes to stderr. Ctrl-C (or SIGTERM) cancels within milliseconds and writes\n"
+      "nothing (exit code 130). Exit codes: 0 ok, 2 bad input (the message names the\n"
+      "field), 1 internal error.\n\n"
       "Example:\n"
       "  swingfree optimize --request examples/paper_request.json --out maneuver.json \\\n"
       "      --commands-csv cmd.csv\n"};
@@ -138,14 +119,14 @@ int run_optimize(std::span<const std::string> argv) {
     OptimizeProgress progress;
     result = optimize(request, [&](double fraction, int evaluations) {
       progress.update(fraction, evaluations);
-      return g_interrupted == 0;
+      return !interrupted();
     });
     progress.finish();
   }
   if (result.solver.cancelled) {
     std::fprintf(stderr, "optimize: cancelled after %d evaluations; nothing written\n",
                  result.solver.evaluations);
-    return kCancelledExitCode;
+    return kInterruptedExitCode;
   }
 
   const std::string json_text = api::maneuver_result_to_json(request, result).dump(1);
