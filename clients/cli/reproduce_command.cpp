@@ -11,6 +11,7 @@
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
+#include "interrupt.hpp"
 #include "paper_experiment.hpp"
 #include "subcommands.hpp"
 #include "svg_plot.hpp"
@@ -44,7 +45,7 @@ CraneModel servo_model_of(const ManeuverRequest& r) {
 
 CaseOutcome run_case(const ExperimentCase& c) {
   CaseOutcome o{&c, experiment_request(c), {}, {}, {}};
-  o.result = optimize(o.request);
+  o.result = optimize(o.request, [](double, int) { return !interrupted(); });
   const CraneModel servo = servo_model_of(o.request);
   o.paper_plan_on_servo = evaluate_plan(o.request, paper_plan(c), servo);
   const JointCommands commands = o.result.plan.commands();
@@ -272,8 +273,9 @@ const CommandSpec& reproduce_spec() {
            "where report.md, reproduce.json and the figures fig5..fig8_*.svg go (created if "
            "missing); default 'reproduction'"},
       },
-      "Runs four optimizations (a few seconds). Bounds: max_duration 5.9 s (Method 1) and\n"
-      "4.7 s (Method 2); docs/reproduction.md explains them and the differences.\n"};
+      "Runs four optimizations (a few seconds); Ctrl-C stops them and writes nothing (exit\n"
+      "code 130). Bounds: max_duration 5.9 s (Method 1) and 4.7 s (Method 2);\n"
+      "docs/reproduction.md explains them and the differences.\n"};
   return spec;
 }
 
@@ -295,9 +297,16 @@ int run_reproduce(std::span<const std::string> argv) {
   }
 
   std::vector<CaseOutcome> outcomes;
-  for (const ExperimentCase& c : paper_experiment_cases()) {
-    std::fprintf(stderr, "reproduce: %s ...\n", c.title.c_str());
-    outcomes.push_back(run_case(c));
+  {
+    const InterruptGuard guard;
+    for (const ExperimentCase& c : paper_experiment_cases()) {
+      std::fprintf(stderr, "reproduce: %s ...\n", c.title.c_str());
+      outcomes.push_back(run_case(c));
+      if (interrupted()) {
+        std::fprintf(stderr, "reproduce: cancelled; nothing written\n");
+        return kInterruptedExitCode;
+      }
+    }
   }
 
   for (const CaseOutcome& o : outcomes) {
