@@ -1,8 +1,10 @@
 #include "swingfree/api/maneuver_result_json.hpp"
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <span>
-#include <vector>
+#include <string>
 
 #include "swingfree/api/maneuver_json.hpp"
 #include "swingfree/core/units.hpp"
@@ -25,7 +27,7 @@ double to_user(Axis a, double core_value) {
 // JSON has no NaN or infinity: a quantity that does not exist is null.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-// {"slew_deg": ..., "luff_deg": ..., "hoist_m": ...} (unit_suffix "" or "_s" for rates).
+// {"slew_deg": ..., "luff_deg": ..., "hoist_m": ...}; rate_suffix "_s" makes them rates.
 json per_axis(const std::array<double, kAxisCount>& core_values, const char* rate_suffix) {
   json out = json::object();
   for (Axis a : kAxes) {

@@ -2,6 +2,7 @@
 # End-to-end tests of `swingfree optimize`, one scenario per CTest entry:
 #   optimize_test.sh SCENARIO PATH/TO/swingfree EXAMPLES_DIR
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 scenario=$1
 swingfree=$2
@@ -10,21 +11,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect_error "message part" args...: exit code 2, the message on stderr, no output file.
-expect_error() {
-  local part=$1; shift
-  local rc=0
-  "$swingfree" "$@" >stdout.txt 2>stderr.txt || rc=$?
-  [[ $rc -eq 2 ]] || fail "exit code $rc (want 2) for: $* ; stderr: $(cat stderr.txt)"
-  grep -qF -- "$part" stderr.txt || fail "stderr lacks '$part' for: $* ; got: $(cat stderr.txt)"
+# expect_error_no_output "message part" args...: expect_error, and no result file was left.
+expect_error_no_output() {
+  expect_error "$@"
   [[ ! -e out.json ]] || fail "a failed run left out.json"
-  echo "ok: $(cat stderr.txt)"
 }
-
-# near A B TOL
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 # residual_fractions RUN.CSV TF WINDOW_END: the tangential and radial residual swing fractions in %
 # (max |swing| in (tf, window end] over max |swing| in [0, tf]), computed from the run log alone.
@@ -57,7 +48,8 @@ case $scenario in
     [[ $(jq -r '.solver.version' m.json) == swingfree-opt/* ]] || fail "solver version"
     "$swingfree" simulate --model paper-servo --commands cmd.csv --start 0,65,1 --out run.csv
     tf=$(jq '.duration_s' m.json)
-    window=$(awk -v tf="$tf" 'BEGIN { printf "%.9f", tf + 4 * 2 * 3.14159265358979 * sqrt(1 / 9.81) }')
+    # The residual window: tf + 4 periods of 2 pi sqrt(L / g) at the 1 m cable.
+    window=$(awk -v tf="$tf" 'BEGIN { printf "%.9f", tf + 8 * 3.14159265358979 * sqrt(1 / 9.81) }')
     read -r tang rad < <(residual_fractions run.csv "$tf" "$window")
     want_tang=$(jq '.metrics.servo.residual_fraction_tangential_pct' m.json)
     want_rad=$(jq '.metrics.servo.residual_fraction_radial_pct' m.json)
@@ -102,28 +94,29 @@ case $scenario in
     req() { echo "$1" >req.json; }
     base='"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}'
     req "{$base, \"speed\": 3}"
-    expect_error "req.json: speed: unknown field 'speed'" optimize --request req.json --out out.json
-    req '{"start": {"slew": 0, "luff": 95, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}}'
-    expect_error "req.json: start.luff: must be in (0, 90) deg, got 95 deg" \
+    expect_error_no_output "req.json: speed: unknown field 'speed'" optimize --request req.json --out out.json
+    req '{"start": {"slew": 0, "luff": 95, "hoist": 1},
+         "end": {"slew": 40, "luff": 35, "hoist": 1}}'
+    expect_error_no_output "req.json: start.luff: must be in (0, 90) deg, got 95 deg" \
       optimize --request req.json --out out.json
     req '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 0, "luff": 65, "hoist": 1}}'
-    expect_error "req.json: end: equals start" optimize --request req.json --out out.json
+    expect_error_no_output "req.json: end: equals start" optimize --request req.json --out out.json
     req "{$base, \"options\": {\"max_duration\": 2}}"
-    expect_error "req.json: options.max_duration: 2.000 s is below" \
+    expect_error_no_output "req.json: options.max_duration: 2.000 s is below" \
       optimize --request req.json --out out.json
     req "{$base, \"options\": {\"residual_tolerance_pct\": -1}}"
-    expect_error "req.json: options.residual_tolerance_pct: must be > 0 %" \
+    expect_error_no_output "req.json: options.residual_tolerance_pct: must be > 0 %" \
       optimize --request req.json --out out.json
     req "{$base, \"objective\": \"fast\"}"
-    expect_error "req.json: objective: must be one of \"residual\", \"min_time\"" \
+    expect_error_no_output "req.json: objective: must be one of \"residual\", \"min_time\"" \
       optimize --request req.json --out out.json
     req "{$base, \"model\": {\"geometry\": {\"boom_lenght\": 2}}}"
-    expect_error "req.json: model.geometry.boom_lenght: unknown field" \
+    expect_error_no_output "req.json: model.geometry.boom_lenght: unknown field" \
       optimize --request req.json --out out.json
     req '{"start": {"slew": 0, "luff": NaN'
-    expect_error "req.json: start.luff: invalid JSON" optimize --request req.json --out out.json
-    expect_error "--request: cannot open 'nope.json'" optimize --request nope.json --out out.json
-    expect_error "--out: required option is missing" optimize --request req.json
+    expect_error_no_output "req.json: start.luff: invalid JSON" optimize --request req.json --out out.json
+    expect_error_no_output "--request: cannot open 'nope.json'" optimize --request nope.json --out out.json
+    expect_error_no_output "--out: required option is missing" optimize --request req.json
     ;;
 
   *)

@@ -3,13 +3,12 @@
 # with tolerances (the issue's findings and the documented duration windows), and its outputs.
 #   reproduce_test.sh PATH/TO/swingfree
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 swingfree=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$swingfree" reproduce --out-dir out >stdout.txt 2>stderr.txt
 cat stdout.txt

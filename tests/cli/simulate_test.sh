@@ -2,6 +2,7 @@
 # End-to-end tests of `swingfree simulate`, one scenario per CTest entry:
 #   simulate_test.sh SCENARIO PATH/TO/swingfree FIXTURE_DIR
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 scenario=$1
 swingfree=$2
@@ -11,19 +12,6 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 
 readonly header='t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate,slew,luff,hoist,swing_tangential,swing_radial'
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect_error "message part" args...: exit code 2 and the message on stderr.
-expect_error() {
-  local part=$1; shift
-  local rc=0
-  "$swingfree" "$@" >stdout.txt 2>stderr.txt || rc=$?
-  [[ $rc -eq 2 ]] || fail "exit code $rc (want 2) for: $* ; stderr: $(cat stderr.txt)"
-  grep -qF -- "$part" stderr.txt || fail "stderr lacks '$part' for: $* ; got: $(cat stderr.txt)"
-  [[ ! -s stdout.txt ]] || fail "stdout not empty on error"
-  echo "ok: $(cat stderr.txt)"
-}
 
 # max_abs_diff a.csv b.csv: largest absolute difference over all cells (same shape required).
 max_abs_diff() {
@@ -40,9 +28,6 @@ cell() {
       { last = $c; if (row != "last" && NR - 1 == row) { print $c; exit } }
       END { if (row == "last") print last }' "$1"
 }
-
-# near A B TOL
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 write_paper_bcb() {
   cat >bcb.json <<'JSON'

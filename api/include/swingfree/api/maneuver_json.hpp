@@ -1,5 +1,6 @@
-// Maneuver request JSON <-> swingfree::ManeuverRequest (format and defaults: docs/cli.md, "Request JSON"), the wire
-// format of `swingfree optimize` and of the service. User units at the edge (deg, m, s, %):
+// Maneuver request JSON <-> swingfree::ManeuverRequest, the wire format of `swingfree optimize`
+// and of the service (format and defaults: docs/cli.md, "Request JSON"). User units at the edge
+// (deg, m, s, %):
 //   {"start": {"slew": deg, "luff": deg, "hoist": m}, "end": {...},
 //    "model": "paper-servo" | {model JSON}, "objective": "residual" | "min_time",
 //    "options": {"saturation": "allowed" | "avoid", "max_duration": s,
