@@ -328,6 +328,38 @@ TEST(ManeuverResultJson, CarriesPlanMetricsCommandsAndSolverInUserUnits) {
   EXPECT_FALSE(j["solver"]["stop_reason"].get<std::string>().empty());
 }
 
+TEST(ManeuverResultJson, HoistStaysInMetresAndTheRobustWorstCaseIsReported) {
+  json body = paper_body();
+  body["end"]["hoist"] = 0.8;
+  body["options"] = {{"robust_cable_length", {0.9, 1.1}}};
+  const ManeuverRequest r = parse_maneuver_request(body);
+  ManeuverResult res;
+  AxisManeuver& hoist = res.plan.of(Axis::hoist);
+  hoist.active = true;
+  hoist.requested_distance = -0.2;
+  hoist.profile = BangCoastBang{0.5, 0.5, 2.0, -0.21};
+  res.robust = RobustSummary{{0.9, 1.0, 1.1}, 12.5, deg_to_rad(2.0)};
+  res.commands.t_s = {0.0, 0.5};
+  res.commands.slew_rate_rad_s = {0.0, deg_to_rad(10.0)};
+  res.commands.luff_rate_rad_s = {0.0, 0.0};
+  res.commands.hoist_rate_m_s = {0.0, -0.14};
+  res.metrics_servo.peak_command_rate = {deg_to_rad(10.0), 0.0, 0.14};
+  const json j = maneuver_result_to_json(r, res);
+
+  const json& h = j["axes"]["hoist"];
+  EXPECT_EQ(h["commanded_distance_m"].get<double>(), -0.21);
+  EXPECT_EQ(h["requested_distance_m"].get<double>(), -0.2);
+  EXPECT_NEAR(h["peak_rate_m_s"].get<double>(), -0.21 / 1.5, 1e-15);  // d / (tf - tp1/2 - tp2/2)
+  EXPECT_EQ(j["commands"]["hoist_rate"][1].get<double>(), -0.14);
+  EXPECT_NEAR(j["commands"]["slew_rate"][1].get<double>(), 10.0, 1e-12);
+  EXPECT_NEAR(j["metrics"]["servo"]["peak_command_rate"]["slew_deg_s"].get<double>(), 10.0, 1e-12);
+  EXPECT_EQ(j["metrics"]["servo"]["peak_command_rate"]["hoist_m_s"].get<double>(), 0.14);
+  EXPECT_EQ(j["robust"]["cable_lengths_m"], json({0.9, 1.0, 1.1}));
+  EXPECT_EQ(j["robust"]["worst_residual_fraction_pct"].get<double>(), 12.5);
+  EXPECT_NEAR(j["robust"]["worst_residual_cost_deg_s"].get<double>(), 2.0, 1e-12);
+  EXPECT_EQ(j["request"]["options"]["robust_cable_length"], json({0.9, 1.1}));
+}
+
 TEST(ManeuverResultJson, NonFiniteMetricsBecomeNull) {
   ManeuverMetrics m;
   m.settle_time_s = std::numeric_limits<double>::quiet_NaN();
