@@ -113,16 +113,14 @@ int run_optimize(std::span<const std::string> argv) {
   const ManeuverRequest request =
       with_source(request_file, [&] { return api::parse_maneuver_request_text(text); });
 
-  ManeuverResult result;
-  {
-    const InterruptGuard guard;
-    OptimizeProgress progress;
-    result = optimize(request, [&](double fraction, int evaluations) {
-      progress.update(fraction, evaluations);
-      return !interrupted();
-    });
-    progress.finish();
-  }
+  // The guard lasts through the writing too: a late Ctrl-C then cannot leave a temporary file.
+  const InterruptGuard guard;
+  OptimizeProgress progress;
+  const ManeuverResult result = optimize(request, [&](double fraction, int evaluations) {
+    progress.update(fraction, evaluations);
+    return !interrupted();
+  });
+  progress.finish();
   if (result.solver.cancelled) {
     std::fprintf(stderr, "optimize: cancelled after %d evaluations; nothing written\n",
                  result.solver.evaluations);
