@@ -14,6 +14,11 @@ add_library(swingfree_core
   src/plan_encoding.cpp
   src/nlopt_local.cpp
   src/optimizer.cpp
+  src/diagnosis_run.cpp
+  src/diagnosis_stages.cpp
+  src/diagnosis_effects.cpp
+  src/diagnosis_fit.cpp
+  src/diagnosis.cpp
 )
 add_library(swingfree::core ALIAS swingfree_core)
 target_include_directories(swingfree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,16 @@
+# Diagnosis tests: withheld-effect validation on runs generated with the simulator, stage
+# separation, localization, bad input. `diagnosis_confusion` is the full sweep behind
+# scripts/confusion_matrix.sh (not a test).
+add_library(diagnosis_synthetic STATIC synthetic_runs.cpp withheld_effects.cpp)
+target_link_libraries(diagnosis_synthetic PUBLIC swingfree::core)
+
+add_executable(diagnosis_tests
+  diagnosis_run_test.cpp
+  diagnosis_stages_test.cpp
+  withheld_effect_test.cpp
+)
+target_link_libraries(diagnosis_tests PRIVATE diagnosis_synthetic GTest::gtest_main)
+gtest_discover_tests(diagnosis_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(diagnosis_confusion confusion_matrix.cpp)
+target_link_libraries(diagnosis_confusion PRIVATE diagnosis_synthetic)
