@@ -309,19 +309,39 @@ components:
     ManeuverRequest:
       type: object
       required: [start, end]
+      additionalProperties: false
       description: >
-        The request of the running solver (GET /v1/models lists the models it accepts). The
-        `simulate` solver flies one fixed bang-coast-bang profile per axis; its options are
-        max_duration (s, (0, 60], default 5), sample_hz ([1, 1000], default 100) and
-        simulated_duration (s, default max_duration plus four pendulum periods).
+        An optimization request (docs/optimizer.md, docs/cli.md "Request JSON"). Every field but
+        start and end is optional; defaults are the optimizer's. The server's test solver
+        `simulate` (--solver simulate) takes the same start, end and model, and the options
+        max_duration, sample_hz and simulated_duration.
       properties:
         start: {$ref: '#/components/schemas/Configuration'}
         end: {$ref: '#/components/schemas/Configuration'}
         model:
+          description: A preset name (GET /v1/models) or a model JSON object (docs/model-json.md).
           oneOf:
             - {type: string}
             - {type: object}
-        options: {type: object}
+        objective:
+          type: string
+          enum: [residual, min_time]
+          description: residual = minimize the residual swing with every tf <= max_duration (the
+            seed paper's problem); min_time = the shortest maneuver within the tolerances.
+        options:
+          type: object
+          properties:
+            saturation: {type: string, enum: [allowed, avoid]}
+            max_duration: {type: number, exclusiveMinimum: 0, maximum: 60, description: s}
+            residual_tolerance_pct: {type: number, minimum: 0, description: "%, min_time"}
+            position_tolerance_deg: {type: number, minimum: 0, description: "deg, min_time"}
+            cable_tolerance_m: {type: number, minimum: 0, description: "m, min_time"}
+            robust_cable_length:
+              description: "[lo, hi] cable lengths (m) to be robust over, or null"
+              oneOf:
+                - {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+                - {type: 'null'}
+            sample_hz: {type: number, description: command history samples per second}
     Commands:
       type: object
       required: [sample_hz, t, slew_rate, luff_rate, hoist_rate]
