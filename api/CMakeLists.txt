@@ -14,6 +14,8 @@ add_library(swingfree_api
   src/grid_json.cpp
   src/maneuver_json.cpp
   src/maneuver_result_json.cpp
+  src/diagnosis_runs.cpp
+  src/diagnosis_json.cpp
 )
 add_library(swingfree::api ALIAS swingfree_api)
 target_include_directories(swingfree_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,6 +12,8 @@ add_executable(swingfree
   request_command.cpp
   precompute_command.cpp
   service_client.cpp
+  diagnose_command.cpp
+  diagnosis_html.cpp
 )
 target_include_directories(swingfree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)

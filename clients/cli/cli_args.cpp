@@ -48,6 +48,11 @@ std::optional<std::string> ParsedArgs::get(std::string_view name) const {
   return it->second;
 }
 
+std::vector<std::string> ParsedArgs::get_list(std::string_view name) const {
+  const auto it = lists_.find(std::string(name));
+  return it == lists_.end() ? std::vector<std::string>{} : it->second;
+}
+
 ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args) {
   ParsedArgs parsed;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -70,7 +75,15 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
                        "unknown option for 'swingfree " + spec.name + "' (see --help)", flag);
     }
     if (parsed.has(name)) throw InputError(code::invalid_option, "given more than once", flag);
-    if (option->value_name.empty()) {
+    if (option->multiple) {
+      std::vector<std::string>& list = parsed.lists_[name];
+      if (eq != std::string::npos) list.push_back(arg.substr(eq + 1));
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) list.push_back(args[++i]);
+      if (list.empty()) {
+        throw InputError(code::invalid_option, "needs at least one " + option->value_name, flag);
+      }
+      parsed.values_[name] = list.front();
+    } else if (option->value_name.empty()) {
       if (eq != std::string::npos) throw InputError(code::invalid_option, "takes no value", flag);
       parsed.values_[name] = "";
     } else if (eq != std::string::npos) {

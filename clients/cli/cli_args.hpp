@@ -18,6 +18,9 @@ struct OptionSpec {
   std::string value_name;  // e.g. "SLEW,LUFF,HOIST"; empty for a flag
   std::string help;        // what it means, its unit and its default
   bool required{false};
+  // Takes every following argument up to the next one that starts with "--" (at least one),
+  // e.g. `--runs r1.csv r2.csv`; read with ParsedArgs::get_list.
+  bool multiple{false};
 };
 
 struct CommandSpec {
@@ -33,11 +36,14 @@ class ParsedArgs {
   bool has(std::string_view name) const { return values_.count(std::string(name)) > 0; }
   // The value given for an option, or nullopt.
   std::optional<std::string> get(std::string_view name) const;
+  // Every value of a `multiple` option, in order; empty when absent.
+  std::vector<std::string> get_list(std::string_view name) const;
 
  private:
   friend ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args);
   bool help_{false};
   std::map<std::string, std::string> values_;  // flags map to ""
+  std::map<std::string, std::vector<std::string>> lists_;  // values of `multiple` options
 };
 
 // Parses the arguments after the subcommand name. With --help, required options may be absent.

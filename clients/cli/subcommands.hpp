@@ -14,7 +14,8 @@
   X(reproduce, "reproduce the seed paper's experiment (Tables 4-7, Figs 5-8, report)")  \
   X(request, "submit an optimization request to a swingfree-server (remote)")            \
   X(job, "show or cancel a job of a swingfree-server (remote)")                         \
-  X(precompute, "compute a grid of maneuvers into a maneuver database (offline)")
+  X(precompute, "compute a grid of maneuvers into a maneuver database (offline)")    \
+  X(diagnose, "find where measured runs depart from a model, which effect causes it")
 
 namespace swingfree::cli {
 

@@ -12,5 +12,10 @@ add_executable(diagnosis_tests
 target_link_libraries(diagnosis_tests PRIVATE diagnosis_synthetic GTest::gtest_main)
 gtest_discover_tests(diagnosis_tests DISCOVERY_TIMEOUT 60)
 
+# The wire side: measured runs from CSV, effects in the model JSON, the report JSON.
+add_executable(diagnosis_api_tests diagnosis_api_test.cpp)
+target_link_libraries(diagnosis_api_tests PRIVATE diagnosis_synthetic swingfree::api GTest::gtest_main)
+gtest_discover_tests(diagnosis_api_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(diagnosis_confusion confusion_matrix.cpp)
 target_link_libraries(diagnosis_confusion PRIVATE diagnosis_synthetic)
