@@ -253,9 +253,32 @@ Candidate minimize_residual(Search& search, const ManeuverRequest& r,
   return best;
 }
 
-// min_time objective: find a plan meeting the tolerances at max_duration, then shorten the time
-// limit step by step, warm-starting each polish from the last feasible plan; a failed step is
-// halved, a successful one grows.
+// A feasible plan as a box point at its own duration: the critical axis' tf coordinate is 1, so
+// decoding it at a shorter limit compresses the plan, and points of successive steps share one
+// parameterization (what the secant predictor needs).
+Candidate at_own_duration(const Search& search, const Candidate& c, double duration_s) {
+  const ManeuverPlan plan = search.encoding().decode(c.x.data(), c.time_limit_s);
+  return {search.encoding().encode(plan, duration_s), c.cost, duration_s};
+}
+
+// The continuation's warm start for time limit `limit_s`: the secant through the last two
+// feasible plans extrapolated to the limit, or the current plan compressed to it. The feasible
+// set at a time limit is a thin sliver that moves with the limit (a box step of 0.005 already
+// leaves it), so following its motion lands far closer than compressing alone.
+std::vector<double> predict(const Candidate& previous, const Candidate& current, double limit_s) {
+  std::vector<double> x = current.x;
+  const double span = current.time_limit_s - previous.time_limit_s;
+  if (previous.x.size() != x.size() || span == 0.0) return x;
+  const double f = (limit_s - current.time_limit_s) / span;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = std::clamp(current.x[i] + f * (current.x[i] - previous.x[i]), 0.0, 1.0);
+  }
+  return x;
+}
+
+// min_time objective: find a plan meeting the tolerances at max_duration, then a predictor-
+// corrector continuation on the duration: shorten the time limit by a step, polish from the
+// predicted plan, grow the step on success and halve it on failure.
 Candidate minimize_time(Search& search, const ManeuverRequest& r,
                         const OptimizerSettings& settings, bool* feasible,
                         std::string* stop_reason) {
@@ -273,8 +296,9 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     return starts.front();
   }
   *feasible = true;
-  Candidate current = search.best_feasible();
   double current_duration = search.best_feasible_duration_s();
+  Candidate current = at_own_duration(search, search.best_feasible(), current_duration);
+  Candidate previous;
   const double floor_s = kinematic_lower_bound_s(r);
   double step = 0.05 * r.max_duration_s;
   while (step >= settings.min_time_resolution_s && !search.cancelled() && !search.budget_spent()) {
@@ -285,16 +309,11 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     }
     search.set_time_limit(limit);
     search.forget_feasible();
-    // Warm starts: the current plan compressed in time (the same box point), else the current
-    // plan itself where it fits under the new limit.
-    search.polish(current.x, settings.step_max_evaluations);
-    if (!search.found_feasible() && !search.must_stop()) {
-      const ManeuverPlan plan = search.encoding().decode(current.x.data(), current.time_limit_s);
-      search.polish(search.encoding().encode(plan, limit), settings.step_max_evaluations);
-    }
+    search.polish(predict(previous, current, limit), settings.step_max_evaluations);
     if (search.found_feasible()) {
-      current = search.best_feasible();
+      previous = current;
       current_duration = search.best_feasible_duration_s();
+      current = at_own_duration(search, search.best_feasible(), current_duration);
       step *= 1.5;
     } else {
       step *= 0.5;
