@@ -3,5 +3,6 @@
 add_executable(bench
   simulate_bench.cpp
   optimize_bench.cpp
+  diagnose_bench.cpp
 )
 target_link_libraries(bench PRIVATE swingfree::core benchmark::benchmark_main)
