@@ -69,14 +69,14 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const CommandedRa
   if (servo) {
     add(EffectId::dead_zone, {{"v_deadzone", ParamUnit::volt, 0.0, std::max(1.5, 4.0 * p.v_deadzone_V)}});
     add(EffectId::amplifier_bias, {{"v_bias", ParamUnit::volt, p.v_bias_V - 1.5, p.v_bias_V + 1.5}});
-    add(EffectId::motor_lag, {{"tau", ParamUnit::second, 0.5 * p.tau_s, 0.5}});
+    add(EffectId::motor_lag, {{"tau", ParamUnit::second, 0.5 * p.tau_s, 1.0}});
   } else {
     add(EffectId::dead_zone, {{"deadband", ParamUnit::joint_rate, 0.0, 0.3 * cmd.peak()}});
     add(EffectId::amplifier_bias,
         {{"rate_bias", ParamUnit::joint_rate, -0.1 * cmd.peak(), 0.1 * cmd.peak()}});
-    add(EffectId::motor_lag, {{"lag", ParamUnit::second, 0.0, 0.5}});
+    add(EffectId::motor_lag, {{"lag", ParamUnit::second, 0.0, 1.0}});
   }
-  add(EffectId::transport_delay, {{"transport_delay", ParamUnit::second, 0.0, 0.5}});
+  add(EffectId::transport_delay, {{"transport_delay", ParamUnit::second, 0.0, 1.0}});
   if (servo) add(EffectId::coulomb_friction, {{"coulomb_friction", ParamUnit::volt, 0.0, 2.0}});
   add(EffectId::backlash, {{"backlash", ParamUnit::joint, 0.0, hoist ? 0.02 : deg_to_rad(3.0)}});
   add(EffectId::gear_ratio, {{"scale", ParamUnit::ratio, 0.8, 1.25}});
@@ -175,7 +175,7 @@ std::vector<EffectCandidate> effect_candidates(const CraneModel& nominal,
                  {},
                  {{"sensor_offset_tangential", ParamUnit::angle, deg_to_rad(-5.0), deg_to_rad(5.0)},
                   {"sensor_offset_radial", ParamUnit::angle, deg_to_rad(-5.0), deg_to_rad(5.0)}}});
-  out.push_back({EffectId::sensor_delay, {}, {{"sensor_delay", ParamUnit::second, 0.0, 0.5}}});
+  out.push_back({EffectId::sensor_delay, {}, {{"sensor_delay", ParamUnit::second, 0.0, 1.0}}});
   return out;
 }
 

@@ -9,7 +9,7 @@ namespace {
 
 constexpr int kSwingChannels = 2;
 // Longest sensor delay the localization looks for, s.
-constexpr double kMaxSensorDelay_s = 0.5;
+constexpr double kMaxSensorDelay_s = 1.0;
 // A sensor explains the payload-stage error only when offset and delay remove at least this
 // share of it, or leave no more than kSensorNoiseFactor times the swing noise: a real sensor
 // effect is a pure shift, and a partial fit is a payload effect that a shift happens to mimic

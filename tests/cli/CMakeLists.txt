@@ -18,3 +18,10 @@ endforeach()
 add_test(NAME cli.reproduce COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.sh
                                     $<TARGET_FILE:swingfree>)
 set_tests_properties(cli.reproduce PROPERTIES TIMEOUT 300)
+
+# `swingfree diagnose`: a withheld transport delay found from simulated runs; bad input.
+foreach(scenario help transport_delay bad_input)
+  add_test(NAME cli.diagnose.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/diagnose_test.sh ${scenario} $<TARGET_FILE:swingfree>)
+  set_tests_properties(cli.diagnose.${scenario} PROPERTIES TIMEOUT 120)
+endforeach()
