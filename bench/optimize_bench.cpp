@@ -25,7 +25,8 @@ void run(benchmark::State& state, Objective objective) {
   ManeuverResult res;
   for (auto _ : state) {
     res = optimize(r);
-    benchmark::DoNotOptimize(res.duration_s);
+    // The whole result: DoNotOptimize on a lone double lets GCC clobber it (it read back 0).
+    benchmark::DoNotOptimize(res);
   }
   state.counters["evaluations"] = res.solver.evaluations;
   state.counters["residual_pct"] = res.metrics_servo.max_residual_fraction_pct();
