@@ -130,13 +130,16 @@ class Diagnoser {
       const CandidateScore& best = scores.front();
       if (!report.significant_gap || !best.significant) break;
 
-      // Keep the best: its all-runs fit for the calibrated model, its fold fits for scoring.
-      apply_effect(best.candidate, best.values, base.all);
+      // Keep the best: its all-runs fit for the calibrated model (with the re-fitted values of
+      // the earlier effects of its group), its fold fits for scoring.
+      apply_effect(best.group, best.group_values, base.all);
+      refresh_selected(best, report.selected);
       base.fold = fold_models.front();
       base_errors = heldout_errors(runs_, folds_, base.fold);
       current = best.heldout_rms_after_rad;
       report.selected.push_back(best);
       warm_ = &report.candidates;
+      selected_ = &report.selected;
       // Nothing left above the noise: no further effect could be told from it.
       if (!gap_significant(excess_rms(current, noise_))) break;
       const std::string label = best.candidate.label();
@@ -157,6 +160,49 @@ class Diagnoser {
   }
 
  private:
+  static bool same_group(const EffectCandidate& a, const EffectCandidate& b) {
+    return a.axis == b.axis;  // the same axis' actuator, or both payload / sensor
+  }
+
+  // The candidate's fit, then (when effects of its stage group were selected earlier) a joint
+  // polish of theirs and its parameters from there: effects of one stage share its error, and an
+  // effect fitted alone absorbs part of the next one's.
+  void fit_group(const CraneModel& base, const detail::EffectFit& alone, CandidateScore& s) const {
+    s.group = s.candidate;
+    s.group_values = alone.values;
+    if (selected_ == nullptr) return;
+    EffectCandidate merged = s.candidate;
+    merged.params.clear();
+    for (const CandidateScore& earlier : *selected_) {
+      if (!same_group(earlier.candidate, s.candidate)) continue;
+      merged.params.insert(merged.params.end(), earlier.candidate.params.begin(),
+                           earlier.candidate.params.end());
+    }
+    if (merged.params.empty()) return;
+    merged.params.insert(merged.params.end(), s.candidate.params.begin(), s.candidate.params.end());
+    CraneModel start = base;
+    apply_effect(s.candidate, alone.values, start);
+    const std::vector<double> x0 = effect_values(merged, start);
+    const detail::EffectFit joint =
+        detail::fit_effect(data_, base, merged, all_, &x0, options_.fit_evaluations);
+    if (!(joint.loss < alone.loss)) return;
+    s.group = merged;
+    s.group_values = joint.values;
+    s.values.assign(joint.values.end() - s.candidate.params.size(), joint.values.end());
+  }
+
+  // Copies the re-fitted values of the earlier effects of the best candidate's group into them.
+  static void refresh_selected(const CandidateScore& best, std::vector<CandidateScore>& selected) {
+    std::size_t offset = 0;
+    for (CandidateScore& earlier : selected) {
+      if (!same_group(earlier.candidate, best.candidate) ||
+          best.group.params.size() == best.candidate.params.size()) {
+        continue;
+      }
+      for (double& v : earlier.values) v = best.group_values[offset++];
+    }
+  }
+
   bool gap_significant(double excess_rad) const {
     return excess_rad > options_.min_gap_noise_factor * noise_ && excess_rad > options_.min_gap_rad;
   }
@@ -212,10 +258,12 @@ class Diagnoser {
       s.candidate = c;
       s.values = fit.values;
       s.fit_status = fit.status;
-      const double stage_before = detail::stage_loss(data_, base.all, c, all_);
-      s.insample_gap_removed_pct = removed_pct(group_share(analysis, c), stage_before, fit.loss);
+      fit_group(base.all, fit, s);
       CraneModel m = base.all;
-      apply_effect(c, fit.values, m);
+      apply_effect(s.group, s.group_values, m);
+      const double stage_before = detail::stage_loss(data_, base.all, c, all_);
+      s.insample_gap_removed_pct = removed_pct(group_share(analysis, c), stage_before,
+                                               detail::stage_loss(data_, m, c, all_));
       std::vector<detail::SwingError> e;
       for (const MeasuredRun& r : runs_) e.push_back(detail::full_chain_error(m, r));
       s.insample_rms_rad = pooled_rms(e);
@@ -238,9 +286,10 @@ class Diagnoser {
       models[j] = base.fold;
       double stage_before = 0.0, stage_after = 0.0;
       for (std::size_t f = 0; f < folds_.size(); ++f) {
-        const detail::EffectFit fit = detail::fit_effect(
-            data_, base.fold[f], s.candidate, folds_[f].train, &s.values, options_.fold_evaluations);
-        apply_effect(s.candidate, fit.values, models[j][f]);
+        const detail::EffectFit fit = detail::fit_effect(data_, base.fold[f], s.group,
+                                                         folds_[f].train, &s.group_values,
+                                                         options_.fold_evaluations);
+        apply_effect(s.group, fit.values, models[j][f]);
         for (std::size_t i : folds_[f].test) {
           const double b = detail::stage_loss(data_, base.fold[f], s.candidate, {i});
           const double a = detail::stage_loss(data_, models[j][f], s.candidate, {i});
@@ -306,6 +355,7 @@ class Diagnoser {
   int round_{0};
   int rounds_{1};
   const std::vector<CandidateScore>* warm_{nullptr};
+  const std::vector<CandidateScore>* selected_{nullptr};  // effects kept so far
 };
 
 }  // namespace

@@ -117,6 +117,27 @@ TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
   EXPECT_LT(r.unexplained_pct, 20.0);
 }
 
+TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
+  // Saturation fitted alone absorbs part of a delay on the same axis; selecting the delay re-fits
+  // both, and no third effect is needed to mop up the bias.
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.of(Axis::slew).transport_delay_s = 0.15;
+  truth.actuators.of(Axis::slew).v_max_V = 6.5;
+  truth.actuators.of(Axis::slew).v_min_V = -6.5;
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 31;
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(truth, spec));
+  ASSERT_EQ(r.selected.size(), 2u);
+  EXPECT_EQ(r.selected[0].candidate.label(), "speed_saturation(slew)");
+  EXPECT_EQ(r.selected[1].candidate.label(), "transport_delay(slew)");
+  EXPECT_NEAR(r.selected[0].values[0], 6.5, 0.2);  // v_max, re-fitted with the delay
+  EXPECT_NEAR(r.selected[1].values[0], 0.15, 0.01);
+  EXPECT_NEAR(r.calibrated_model.actuators.of(Axis::slew).v_max_V, 6.5, 0.2);
+  EXPECT_LT(rad_to_deg(r.heldout_rms_after_rad), 0.03);
+}
+
 TEST(NoEffect, GivesAnEmptyVerdict) {
   const CraneModel nominal = paper_servo_model();
   testing::SyntheticSpec spec;

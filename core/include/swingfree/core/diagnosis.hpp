@@ -58,6 +58,11 @@ struct CandidateScore {
   double shrink_pct{0.0};              // 100 (1 - after / before)
   // Share of held-out runs on which this candidate predicts best among the round's scored ones.
   double confidence{0.0};
+  // What selecting the candidate adds to the model: the candidate fitted jointly with the effects
+  // selected earlier in its stage group (the same axis' actuator, or payload + sensor), which are
+  // re-fitted with it; params of the earlier effects first. Just the candidate when there are none.
+  EffectCandidate group{};
+  std::vector<double> group_values;
   bool heldout_scored{false};  // false: screened out before held-out scoring
   bool significant{false};     // passes the options' significance thresholds
   std::string fit_status;      // NLopt's stopping reason of the all-runs fit
