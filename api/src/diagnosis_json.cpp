@@ -32,6 +32,23 @@ std::pair<std::string, double> user_param(const EffectCandidate& c, const Effect
   return {p.name, 1.0};
 }
 
+// The unit a parameter is shown in by the summary line.
+std::string unit_text(const EffectCandidate& c, const EffectParam& p) {
+  switch (p.unit) {
+    case ParamUnit::joint: return angular(c) ? "°" : " m";
+    case ParamUnit::joint_rate: return angular(c) ? "°/s" : " m/s";
+    case ParamUnit::angle: return "°";
+    case ParamUnit::volt: return " V";
+    case ParamUnit::second: return " s";
+    case ParamUnit::per_second: return " 1/s";
+    case ParamUnit::per_metre: return " 1/m";
+    case ParamUnit::metre: return " m";
+    case ParamUnit::metre_per_s2: return " m/s²";
+    case ParamUnit::ratio: return "";
+  }
+  return "";
+}
+
 double deg(double rad) { return rad_to_deg(rad); }
 
 json cell_json(const GapCell& c) {
@@ -98,9 +115,10 @@ std::string where_text(const GapCell& c) {
 std::string params_text(const CandidateScore& s) {
   std::string out;
   for (std::size_t i = 0; i < s.values.size(); ++i) {
-    const auto [key, factor] = user_param(s.candidate, s.candidate.params[i]);
+    const EffectParam& p = s.candidate.params[i];
+    const double factor = user_param(s.candidate, p).second;
     out += (i ? ", " : "") + (s.candidate.axis ? std::string(axis_name(*s.candidate.axis)) + " " : "") +
-           key + " ≈ " + format("%.4g", s.values[i] * factor);
+           p.name + " ≈ " + format("%.3g", s.values[i] * factor) + unit_text(s.candidate, p);
   }
   return out;
 }

@@ -130,8 +130,7 @@ TEST(ReportJson, HasWhereLocalizationCandidatesAndVerdictInUserUnits) {
   EXPECT_EQ(j["runs"].size(), 3u);
   const std::string summary = api::diagnosis_summary(r);
   EXPECT_NE(summary.find("gap lies in the sensor (swing_radial)"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("cause: sensor_offset (sensor_offset_tangential_deg ≈ "), std::string::npos)
-      << summary;
+  EXPECT_NE(summary.find("sensor_offset_radial ≈ 1°"), std::string::npos) << summary;
 }
 
 }  // namespace
