@@ -168,6 +168,28 @@ TEST(ExplicitHoldout, ScoresOnlyTheHeldOutRuns) {
   EXPECT_GE(r.heldout_shrink_pct, 80.0);
 }
 
+TEST(MixedSampleRates, AreDiagnosedEachOnItsOwnGrid) {
+  // Two runs logged at 100 Hz and two at 40 Hz, of different lengths: a damping effect is still
+  // found and fitted.
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.swing_damping_per_s = 0.2;
+  testing::SyntheticSpec fast, slow;
+  fast.runs = slow.runs = 2;
+  fast.seed = 71;
+  slow.seed = 72;
+  slow.sample_hz = 40.0;
+  slow.residual_s = 6.0;
+  std::vector<MeasuredRun> runs = testing::synthetic_runs(truth, fast);
+  for (MeasuredRun& r : testing::synthetic_runs(truth, slow)) runs.push_back(std::move(r));
+  ASSERT_NE(runs[0].size(), runs[2].size());
+  const DiagnosisReport r = diagnose(nominal, runs);
+  ASSERT_FALSE(r.selected.empty());
+  EXPECT_EQ(r.selected.front().candidate.effect, EffectId::swing_damping);
+  EXPECT_NEAR(r.selected.front().values[0], 0.2, 0.02);
+  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+}
+
 TEST(ValidateDiagnosis, RejectsHoldoutsThatLeaveNothingToFitOn) {
   testing::SyntheticSpec spec;
   spec.runs = 2;
