@@ -4,6 +4,7 @@ add_executable(swingfree
   cli_args.cpp
   cli_io.cpp
   interrupt.cpp
+  progress_line.cpp
   simulate_command.cpp
   optimize_command.cpp
   reproduce_command.cpp

@@ -1,15 +1,13 @@
 // `swingfree optimize`: one maneuver optimization from a request JSON file, written as the result
 // JSON and optionally as a command CSV for `swingfree simulate --commands`. Progress on stderr;
 // Ctrl-C or SIGTERM cancels and writes nothing.
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
 #include "interrupt.hpp"
+#include "progress_line.hpp"
 #include "subcommands.hpp"
 #include "swingfree/api/maneuver_json.hpp"
 #include "swingfree/api/maneuver_result_json.hpp"
@@ -19,47 +17,6 @@
 namespace swingfree::cli {
 
 namespace {
-
-// Optimization progress on stderr: on a terminal one line rewritten at most ten times a second,
-// otherwise a plain line for every tenth of the evaluation budget.
-class OptimizeProgress {
- public:
-  OptimizeProgress() : terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
-
-  void update(double fraction, int evaluations) {
-    const Clock::time_point now = Clock::now();
-    if (terminal_) {
-      if (now - last_print_ < std::chrono::milliseconds(100)) return;
-      last_print_ = now;
-    } else {
-      const int tenth = static_cast<int>(fraction * 10.0);
-      if (tenth <= printed_tenth_) return;
-      printed_tenth_ = tenth;
-    }
-    std::fprintf(stderr, "%soptimize: %3.0f %% of the budget, %d evaluations, %.1f s%s",
-                 terminal_ ? "\r" : "", 100.0 * fraction, evaluations, elapsed_s(now),
-                 terminal_ ? "  " : "\n");
-    std::fflush(stderr);
-    printed_ = true;
-  }
-
-  // Ends a rewritten line so that the next message starts on its own.
-  void finish() const {
-    if (terminal_ && printed_) std::fputc('\n', stderr);
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  double elapsed_s(Clock::time_point now) const {
-    return std::chrono::duration<double>(now - start_).count();
-  }
-
-  bool terminal_;
-  Clock::time_point start_;
-  Clock::time_point last_print_{};
-  int printed_tenth_{0};
-  bool printed_{false};
-};
 
 const CommandSpec& optimize_spec() {
   static const CommandSpec spec{
@@ -115,9 +72,12 @@ int run_optimize(std::span<const std::string> argv) {
 
   // The guard lasts through the writing too: a late Ctrl-C then cannot leave a temporary file.
   const InterruptGuard guard;
-  OptimizeProgress progress;
+  ProgressLine progress;
   const ManeuverResult result = optimize(request, [&](double fraction, int evaluations) {
-    progress.update(fraction, evaluations);
+    char text[128];
+    std::snprintf(text, sizeof text, "optimize: %3.0f %% of the budget, %d evaluations, %.1f s",
+                  100.0 * fraction, evaluations, progress.elapsed_s());
+    progress.show(text, static_cast<long>(fraction * 10.0));
     return !interrupted();
   });
   progress.finish();

@@ -1,8 +1,6 @@
 // `swingfree precompute`: computes a grid of maneuvers offline, on N threads, into the database
 // that swingfree-server serves from. Resumable: maneuvers already in the database are skipped,
 // and each one is committed as soon as it is computed, so Ctrl-C loses nothing finished.
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include "cli_args.hpp"
 #include "cli_io.hpp"
 #include "interrupt.hpp"
+#include "progress_line.hpp"
 #include "subcommands.hpp"
 #include "swingfree/api/grid_json.hpp"
 #include "swingfree/api/json_reader.hpp"
@@ -25,7 +24,6 @@ namespace swingfree::cli {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 const CommandSpec& precompute_spec() {
   static const CommandSpec spec{
@@ -59,41 +57,32 @@ struct Task {
   std::string request;  // canonical request text
 };
 
-// Progress of the whole run on stderr.
+// Progress of the whole run: a bar with rate and ETA, shared by the worker threads.
 class GridProgress {
  public:
-  explicit GridProgress(std::size_t total)
-      : total_(total), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
+  explicit GridProgress(std::size_t total) : total_(total) {}
 
   void update(std::size_t done, std::size_t failed) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double rate = elapsed_s > 0 ? static_cast<double>(done + failed) / elapsed_s : 0.0;
-    const double eta_s = rate > 0 ? static_cast<double>(total_ - done - failed) / rate : 0.0;
-    const double fraction = total_ ? static_cast<double>(done + failed) / total_ : 1.0;
-    if (terminal_) {
-      constexpr int kWidth = 30;
-      const int filled = static_cast<int>(fraction * kWidth);
-      std::fprintf(stderr, "\r[%.*s%.*s] %zu/%zu %5.1f %%  %.2f/s  ETA %.0f s%s   ", filled,
-                   "##############################", kWidth - filled,
-                   "..............................", done + failed, total_, 100 * fraction, rate,
-                   eta_s, failed ? "  (failures!)" : "");
-    } else if (done + failed == total_ || elapsed_s - last_line_s_ >= 5.0) {
-      last_line_s_ = elapsed_s;
-      std::fprintf(stderr, "precompute: %zu/%zu done (%zu failed), %.2f/s, ETA %.0f s\n",
-                   done + failed, total_, failed, rate, eta_s);
-    }
-    std::fflush(stderr);
+    const std::size_t finished = done + failed;
+    const double elapsed_s = line_.elapsed_s();
+    const double rate = elapsed_s > 0 ? static_cast<double>(finished) / elapsed_s : 0.0;
+    const double eta_s = rate > 0 ? static_cast<double>(total_ - finished) / rate : 0.0;
+    const double fraction = total_ ? static_cast<double>(finished) / total_ : 1.0;
+    constexpr int kWidth = 30;
+    const std::string bar = std::string(static_cast<std::size_t>(fraction * kWidth), '#') +
+                            std::string(kWidth - static_cast<std::size_t>(fraction * kWidth), '.');
+    char text[200];
+    std::snprintf(text, sizeof text, "[%s] %zu/%zu %5.1f %%  %.2f/s  ETA %.0f s%s", bar.c_str(),
+                  finished, total_, 100 * fraction, rate, eta_s, failed ? "  (failures)" : "");
+    // Without a terminal: a line every 5 s and at the end.
+    line_.show(text, static_cast<long>(elapsed_s / 5.0), finished == total_);
   }
-  void finish() {
-    if (terminal_) std::fputc('\n', stderr);
-  }
+  void finish() { line_.finish(); }
 
  private:
   std::size_t total_;
-  bool terminal_;
-  Clock::time_point start_;
-  double last_line_s_{0.0};
+  ProgressLine line_;
   std::mutex mutex_;
 };
 

@@ -1,8 +1,6 @@
 // `swingfree request` and `swingfree job`: the remote side of the CLI. `request` submits an
 // optimization request to a running swingfree-server and, with --wait, follows its job to the
 // end; `job` shows or cancels one job.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
+#include "progress_line.hpp"
 #include "service_client.hpp"
 #include "subcommands.hpp"
 
@@ -72,33 +71,14 @@ const CommandSpec& job_spec() {
   return spec;
 }
 
-// Reports a job's progress on stderr: one rewritten line on a terminal, otherwise a line each
-// time the state changes or another tenth of the work is done.
-class ProgressReporter {
- public:
-  ProgressReporter() : terminal_(isatty(STDERR_FILENO) == 1) {}
-  void report(const json& job) {
-    const std::string state = job.value("state", "?");
-    const double fraction = job.value("progress", 0.0);
-    const long evaluations = job.value("evaluations", 0L);
-    const int tenth = static_cast<int>(std::floor(fraction * 10.0));
-    if (!terminal_ && state == last_state_ && tenth == last_tenth_) return;
-    last_state_ = state;
-    last_tenth_ = tenth;
-    std::fprintf(stderr, "%sjob %lld: %s %3.0f %% (%ld evaluations)%s",
-                 terminal_ ? "\r" : "", static_cast<long long>(job.value("id", 0LL)),
-                 state.c_str(), 100.0 * fraction, evaluations, terminal_ ? "   " : "\n");
-    std::fflush(stderr);
+// A job state's place in the lifecycle (queued, running, then an end state).
+long state_rank(const std::string& state) {
+  static const char* const kStates[] = {"queued", "running", "done", "failed", "cancelled"};
+  for (long i = 0; i < 5; ++i) {
+    if (state == kStates[i]) return i;
   }
-  void finish() {
-    if (terminal_ && !last_state_.empty()) std::fputc('\n', stderr);
-  }
-
- private:
-  bool terminal_;
-  std::string last_state_;
-  int last_tenth_{-1};
-};
+  return 5;
+}
 
 void sleep_s(double seconds) {
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
@@ -122,11 +102,17 @@ ServiceReply submit(ServiceClient& client, const std::string& body, bool wait,
 
 // Polls the job until it ends or the deadline passes; returns its last state.
 json follow(ServiceClient& client, json job, Clock::time_point deadline) {
-  ProgressReporter progress;
+  ProgressLine progress;
   const std::string url = job.value("url", "");
   while (true) {
-    progress.report(job);
     const std::string state = job.value("state", "");
+    const double fraction = job.value("progress", 0.0);
+    char text[160];
+    std::snprintf(text, sizeof text, "job %lld: %s %3.0f %% (%ld evaluations)",
+                  static_cast<long long>(job.value("id", 0LL)), state.c_str(), 100.0 * fraction,
+                  job.value("evaluations", 0L));
+    // A new state or another tenth of the work is a milestone.
+    progress.show(text, state_rank(state) * 100 + static_cast<long>(fraction * 10.0));
     if (state == "done" || state == "failed" || state == "cancelled") break;
     if (Clock::now() >= deadline) {
       progress.finish();
