@@ -15,9 +15,7 @@ struct LocalSearch {
   int max_evaluations{200};
   double initial_step{0.1};  // in box units
   double xtol_rel{1e-4};
-  // Relative cost change that ends a polish: Γ and the constraint ratios need no more than
-  // 1e-4 (1e-6 spent a quarter more evaluations for the same residual to 0.01 %).
-  double ftol_rel{1e-4};
+  double ftol_rel{1e-6};  // relative cost change that ends the search
 };
 
 struct LocalOutcome {

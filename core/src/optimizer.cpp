@@ -20,6 +20,12 @@ constexpr double kDivergedCost = 1e9;
 // room for the next, shorter time limit.
 constexpr double kEarlySuccessRatio = 0.6;
 constexpr nlopt_algorithm kLocalAlgorithm = NLOPT_LN_BOBYQA;
+// Relative cost change that ends a polish. Γ needs no more than 1e-4 (1e-6 spent 643 instead of
+// 506 evaluations on the paper case for the same plan). A min_time polish searches a thin
+// feasible sliver and must not stop early: at 1e-4, no start became feasible from max_duration
+// 4.95 s on the paper case.
+constexpr double kResidualFtolRel = 1e-4;
+constexpr double kMinTimeFtolRel = 1e-6;
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
@@ -106,6 +112,7 @@ class Search {
     detail::LocalSearch search;
     search.algorithm = kLocalAlgorithm;
     search.max_evaluations = max_evaluations;
+    search.ftol_rel = r_.objective == Objective::min_time ? kMinTimeFtolRel : kResidualFtolRel;
     return detail::minimize_in_unit_box(
         search, x0, [this](const double* x) { return cost(x); },
         [this] { return must_stop(); });
@@ -276,28 +283,13 @@ std::vector<double> predict(const Candidate& previous, const Candidate& current,
   return x;
 }
 
-// min_time objective: find a plan meeting the tolerances at max_duration, then a predictor-
-// corrector continuation on the duration: shorten the time limit by a step, polish from the
-// predicted plan, grow the step on success and halve it on failure.
-Candidate minimize_time(Search& search, const ManeuverRequest& r,
-                        const OptimizerSettings& settings, bool* feasible,
-                        std::string* stop_reason) {
-  search.set_time_limit(r.max_duration_s);
-  std::vector<Candidate> starts = rank_start_points(search, r, settings);
-  for (int i = 0; i < static_cast<int>(starts.size()) && !search.found_feasible() &&
-                  !search.must_stop();
-       ++i) {
-    if (i >= settings.polished_starts) break;
-    search.polish(starts[i].x, settings.local_max_evaluations);
-  }
-  if (!search.found_feasible()) {
-    *feasible = false;
-    *stop_reason = "no plan within max_duration met the tolerances";
-    return starts.front();
-  }
-  *feasible = true;
-  double current_duration = search.best_feasible_duration_s();
-  Candidate current = at_own_duration(search, search.best_feasible(), current_duration);
+// One predictor-corrector continuation on the duration from the feasible plan `from`: shorten
+// the time limit by a step, polish from the predicted plan, grow the step on success and halve
+// it on failure. Returns the last feasible plan, at its own duration (*duration_s).
+Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSettings& settings,
+                    const Candidate& from, double from_duration_s, double* duration_s) {
+  double current_duration = from_duration_s;
+  Candidate current = at_own_duration(search, from, current_duration);
   Candidate previous;
   const double floor_s = kinematic_lower_bound_s(r);
   double step = 0.05 * r.max_duration_s;
@@ -319,15 +311,54 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
       step *= 0.5;
     }
   }
+  *duration_s = current_duration;
+  return current;
+}
+
+// min_time objective: polish the best start points at max_duration, in rank order, until
+// `min_time_chains` of them met the tolerances (at most polished_starts per chain), run a
+// continuation chain from each and keep the shortest result. The first chain does not depend on
+// the others, so more chains never give a longer maneuver.
+Candidate minimize_time(Search& search, const ManeuverRequest& r,
+                        const OptimizerSettings& settings, bool* feasible,
+                        std::string* stop_reason) {
+  search.set_time_limit(r.max_duration_s);
+  const std::vector<Candidate> starts = rank_start_points(search, r, settings);
+  const int chains = std::max(1, settings.min_time_chains);
+  const int tried = std::min<int>(settings.polished_starts * chains, static_cast<int>(starts.size()));
+  Candidate best;
+  double best_duration = 0.0;
+  int chains_run = 0;
+  for (int i = 0; i < tried && chains_run < chains && !search.cancelled() && !search.budget_spent();
+       ++i) {
+    search.set_time_limit(r.max_duration_s);
+    search.forget_feasible();
+    search.polish(starts[i].x, settings.local_max_evaluations);
+    if (!search.found_feasible()) continue;
+    double duration = 0.0;
+    const Candidate end = run_chain(search, r, settings, search.best_feasible(),
+                                    search.best_feasible_duration_s(), &duration);
+    if (chains_run == 0 || duration < best_duration) {
+      best = end;
+      best_duration = duration;
+    }
+    ++chains_run;
+  }
+  if (chains_run == 0) {
+    *feasible = false;
+    *stop_reason = "no plan within max_duration met the tolerances";
+    return starts.front();
+  }
+  *feasible = true;
   char buf[160];
   if (search.budget_spent()) {
     std::snprintf(buf, sizeof buf, "evaluation budget of %d reached", settings.max_evaluations);
   } else {
-    std::snprintf(buf, sizeof buf, "time step below %.3f s: duration converged",
-                  settings.min_time_resolution_s);
+    std::snprintf(buf, sizeof buf, "%d continuation chain(s); time step below %.3f s",
+                  chains_run, settings.min_time_resolution_s);
   }
   *stop_reason = buf;
-  return current;
+  return best;
 }
 
 }  // namespace

@@ -30,5 +30,21 @@ TEST(MinTime, PaperCaseOnTheServoBeatsThePaper) {
   EXPECT_LT(m.settle_time_s, res.duration_s + 2.01);
 }
 
+TEST(MinTime, MoreChainsNeverLengthenTheManeuver) {
+  // The first chain runs the same with or without a second; from 5.1 s the second start's chain
+  // ends in a shorter basin (docs/optimizer.md).
+  ManeuverRequest r = test::paper_case(paper_servo_model(), Saturation::allowed, 5.1);
+  r.objective = Objective::min_time;
+  OptimizerSettings two;
+  two.min_time_chains = 2;
+  const ManeuverResult one_chain = optimize(r);
+  const ManeuverResult two_chains = optimize(r, {}, two);
+  ASSERT_TRUE(one_chain.solver.feasible && two_chains.solver.feasible);
+  EXPECT_LE(two_chains.duration_s, one_chain.duration_s);
+  EXPECT_GT(two_chains.solver.evaluations, one_chain.solver.evaluations);
+  EXPECT_LE(two_chains.metrics_servo.max_residual_fraction_pct(), r.residual_tolerance_pct);
+  EXPECT_LE(rad_to_deg(two_chains.metrics_servo.held_joint_error[0]), 0.1);
+}
+
 }  // namespace
 }  // namespace swingfree

@@ -17,7 +17,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/2";
+inline constexpr const char* kSolverVersion = "swingfree-opt/3";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -32,6 +32,9 @@ struct OptimizerSettings {
   int max_evaluations{4000};       // over all phases
   double min_time_resolution_s{0.005};  // min_time stops once its time step is below this
   int step_max_evaluations{80};  // per min_time continuation polish (one shortening step)
+  // min_time continuation chains, each from another start point feasible at max_duration; the
+  // shortest result wins. More chains cost evaluations and never lengthen the result.
+  int min_time_chains{1};
 };
 
 struct SolverInfo {
