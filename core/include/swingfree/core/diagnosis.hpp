@@ -21,6 +21,7 @@
 #include "swingfree/core/diagnosis_effects.hpp"
 #include "swingfree/core/diagnosis_run.hpp"
 #include "swingfree/core/diagnosis_stages.hpp"
+#include "swingfree/core/units.hpp"
 
 namespace swingfree {
 
@@ -37,10 +38,11 @@ struct DiagnosisOptions {
   // above the sensor noise by at least min_excess_shrink_pct.
   double min_shrink_pct{10.0};
   double min_excess_shrink_pct{25.0};
-  // There is no significant gap when the nominal held-out RMS exceeds the noise by less than
-  // this factor times the noise (or less than min_gap_rad above it).
+  // There is no significant gap when the held-out RMS above the noise, sqrt(rms² − noise²), is
+  // below this factor times the noise or below min_gap_rad. The floor keeps differences of
+  // integration (another simulator of the same model) from being named as an effect.
   double min_gap_noise_factor{1.0};
-  double min_gap_rad{1.7e-4};  // 0.01 deg
+  double min_gap_rad{deg_to_rad(0.03)};
 };
 
 // A candidate scored in one round of forward selection.
