@@ -5,6 +5,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "cli_args.hpp"
 #include "cli_io.hpp"
 #include "diagnosis_html.hpp"
@@ -114,8 +116,13 @@ int run_diagnose(std::span<const std::string> argv) {
   {
     const InterruptGuard guard;
     try {
-      report = diagnose(nominal, runs, options,
-                        [](const std::string&, double) { return !interrupted(); });
+      // Progress on a terminal only: one line, rewritten per step.
+      const bool tty = isatty(STDERR_FILENO) != 0;
+      report = diagnose(nominal, runs, options, [tty](const std::string& step, double fraction) {
+        if (tty) std::fprintf(stderr, "\r\033[K%3.0f %% %s", 100.0 * fraction, step.c_str());
+        return !interrupted();
+      });
+      if (tty) std::fprintf(stderr, "\r\033[K");
     } catch (const DiagnosisCancelled&) {
       std::cerr << "swingfree diagnose: interrupted; nothing written\n";
       return kInterruptedExitCode;
