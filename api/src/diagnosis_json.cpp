@@ -83,15 +83,15 @@ json candidate_json(const CandidateScore& s) {
             {"insample_rms_deg", deg(s.insample_rms_rad)},
             {"insample_gap_removed_pct", s.insample_gap_removed_pct},
             {"heldout_scored", s.heldout_scored},
+            {"heldout_rms_before_deg", deg(s.heldout_rms_before_rad)},
             {"fit_status", s.fit_status}};
-  if (s.heldout_scored) {
-    j["heldout_rms_before_deg"] = deg(s.heldout_rms_before_rad);
-    j["heldout_rms_after_deg"] = deg(s.heldout_rms_after_rad);
-    j["shrink_pct"] = s.shrink_pct;
-    j["heldout_gap_removed_pct"] = s.heldout_gap_removed_pct;
-    j["confidence"] = s.confidence;
-    j["significant"] = s.significant;
-  }
+  // A candidate screened out before held-out scoring has no held-out figures: null.
+  const auto scored = [&](double v) { return s.heldout_scored ? json(v) : json(nullptr); };
+  j["heldout_rms_after_deg"] = scored(deg(s.heldout_rms_after_rad));
+  j["shrink_pct"] = scored(s.shrink_pct);
+  j["heldout_gap_removed_pct"] = scored(s.heldout_gap_removed_pct);
+  j["confidence"] = scored(s.confidence);
+  j["significant"] = s.heldout_scored && s.significant;
   return j;
 }
 
