@@ -25,6 +25,7 @@
 
 namespace swingfree {
 
+// How the runs are split for scoring, how many effects may be kept, and the fit budgets.
 struct DiagnosisOptions {
   // Indices of the runs held out for scoring; empty: leave-one-run-out over every run.
   std::vector<std::size_t> holdout{};
@@ -70,6 +71,7 @@ struct CandidateScore {
   std::string fit_status;      // NLopt's stopping reason of the all-runs fit
 };
 
+// Everything diagnose finds; api/diagnosis_json.hpp puts it on the wire.
 struct DiagnosisReport {
   StageAnalysis nominal{};      // stage analysis of the nominal model on every run
   StageAnalysis calibrated{};   // ... of the calibrated model (the remainder and where it lies)
@@ -91,6 +93,7 @@ struct DiagnosisReport {
 // (diagnose then throws DiagnosisCancelled).
 using DiagnosisProgress = std::function<bool(const std::string& step, double fraction)>;
 
+// Thrown by diagnose when the progress callback asks it to stop.
 struct DiagnosisCancelled {};
 
 // Every problem with the runs and options (validate_runs, plus holdout indices out of range or

@@ -15,6 +15,7 @@
 
 namespace swingfree {
 
+// The effects of the library, by their report ids.
 enum class EffectId {
   speed_saturation,
   dead_zone,
@@ -52,6 +53,7 @@ enum class ParamUnit {
   ratio,
 };
 
+// One fitted parameter of a candidate.
 struct EffectParam {
   std::string name;  // the model field's name without unit, e.g. "v_max", "rate_max", "wind_x"
   ParamUnit unit{ParamUnit::ratio};
@@ -62,6 +64,7 @@ struct EffectParam {
   bool limit{false};
 };
 
+// One candidate of the diagnosis: an effect, the axis it acts on and its bounded parameters.
 struct EffectCandidate {
   EffectId effect{EffectId::speed_saturation};
   std::optional<Axis> axis{};  // set for actuator effects

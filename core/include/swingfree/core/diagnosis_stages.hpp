@@ -23,11 +23,15 @@
 
 namespace swingfree {
 
+// Where in the chain a gap arises: the joint drive, the payload, the swing sensor.
 enum class Stage { actuator = 0, payload = 1, sensor = 2 };
+// A measured signal: the three joints (the Axis values), then the two swing angles.
 enum class Channel { slew = 0, luff = 1, hoist = 2, swing_tangential = 3, swing_radial = 4 };
+// Part of a command: |rate| growing, holding, shrinking, and after the command ends.
 enum class Phase { accelerate = 0, coast = 1, decelerate = 2, residual = 3 };
 inline constexpr int kPhaseCount = 4;
 
+// The report ids ("actuator", "swing_tangential", "coast", ...).
 const char* stage_name(Stage s);
 const char* channel_name(Channel c);
 const char* phase_name(Phase p);
