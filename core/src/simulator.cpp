@@ -63,6 +63,29 @@ Conditioned condition(const AxisEffects& e, double rate, double slope) {
   return c;
 }
 
+// The joint behind a backlash of width `gap` driven by `drive` (travel, rate, acceleration), with
+// the joint's travel `joint`; fills the joint travel's derivative. The joint is pushed once the
+// drive has crossed the gap; contact is taken up over the last kBacklashContactShare of the gap
+// (a linear ramp of the transmitted rate), so the joint's rate stays continuous and its
+// acceleration finite: the payload then feels the engagement as the real boom's jerk rather than
+// a velocity step it could not follow.
+constexpr double kBacklashContactShare = 0.1;
+AxisMotion through_backlash(double gap, const AxisMotion& drive, double joint, double* joint_rate) {
+  const double half = 0.5 * gap, band = kBacklashContactShare * gap;
+  // Progress into the contact band on the side the drive pushes towards.
+  const double direction = drive.rate >= 0.0 ? 1.0 : -1.0;
+  const double u = (direction * (drive.position - joint) - (half - band)) / band;
+  if (u <= 0.0) {
+    *joint_rate = 0.0;
+    return {joint, 0.0, 0.0};
+  }
+  const double share = std::min(u, 1.0);
+  *joint_rate = share * drive.rate;
+  // d(share)/dt = direction * (drive rate - joint rate) / band inside the band.
+  const double share_rate = u < 1.0 ? direction * (drive.rate - *joint_rate) / band : 0.0;
+  return {joint, *joint_rate, share * drive.acc + share_rate * drive.rate};
+}
+
 class RunDynamics {
  public:
   RunDynamics(const CraneModel& model, const StartConfiguration& start) : model_(model) {
@@ -120,13 +143,7 @@ class RunDynamics {
     // Gear-ratio error, then backlash between drive and joint.
     m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
     dx[kJointTravel] = 0.0;
-    if (e.backlash > 0.0) {
-      const double gap = m.position - s[kJointTravel];
-      const double half = 0.5 * e.backlash;
-      const bool engaged = (gap >= half && m.rate > 0.0) || (gap <= -half && m.rate < 0.0);
-      dx[kJointTravel] = engaged ? m.rate : 0.0;
-      m = {s[kJointTravel], dx[kJointTravel], engaged ? m.acc : 0.0};
-    }
+    if (e.backlash > 0.0) m = through_backlash(e.backlash, m, s[kJointTravel], &dx[kJointTravel]);
     m.position += d.start;
     return m;
   }

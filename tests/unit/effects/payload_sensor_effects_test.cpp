@@ -67,9 +67,8 @@ TEST(SensorEffects, OffsetAndDelayChangeOnlyWhatIsReported) {
   EXPECT_NEAR(seen.samples[5].swing_radial_rad, deg_to_rad(-0.2), 1e-15);
 }
 
-TEST(PayloadReplay, MeasuredJointMotionReproducesTheSimulatedSwing) {
-  CraneModel model = paper_servo_model();
-  model.effects.swing_damping_per_s = 0.05;
+// The payload driven by a run's own joint samples swings as in the run: max error / peak swing.
+double replay_error_share(const CraneModel& model) {
   SimulationOptions o;
   o.duration_s = 12.0;
   const RunLog run = simulate_run(model, test::paper_table6_servo_commands(), test::paper_start(), o);
@@ -87,8 +86,8 @@ TEST(PayloadReplay, MeasuredJointMotionReproducesTheSimulatedSwing) {
     }
   } sink;
   sink.out = &replayed.samples;
-  ASSERT_EQ(replay_payload(model, path, sink), SimulationStatus::completed);
-  ASSERT_EQ(replayed.samples.size(), run.samples.size());
+  EXPECT_EQ(replay_payload(model, path, sink), SimulationStatus::completed);
+  EXPECT_EQ(replayed.samples.size(), run.samples.size());
   double max_swing = 0.0, max_error = 0.0;
   for (std::size_t k = 0; k < run.samples.size(); ++k) {
     max_swing = std::max(max_swing, std::abs(run.samples[k].swing_tangential_rad));
@@ -98,9 +97,23 @@ TEST(PayloadReplay, MeasuredJointMotionReproducesTheSimulatedSwing) {
                           std::abs(replayed.samples[k].swing_radial_rad -
                                    run.samples[k].swing_radial_rad)});
   }
+  return max_error / max_swing;
+}
+
+TEST(PayloadReplay, MeasuredJointMotionReproducesTheSimulatedSwing) {
+  CraneModel model = paper_servo_model();
+  model.effects.swing_damping_per_s = 0.05;
   // The spline through 100 Hz joint samples misses only the servo's millisecond transients.
-  EXPECT_LT(max_error, 0.01 * max_swing);
-  RecordProperty("max_error_deg", rad_to_deg(max_error));
+  EXPECT_LT(replay_error_share(model), 0.01);
+}
+
+TEST(PayloadReplay, BacklashEngagementIsFeltByThePayloadAsTheJointMovesIt) {
+  // The joint's rate stays continuous through the contact, so the swing the simulation predicts
+  // is the swing its own joint motion causes (the stages of a diagnosis agree).
+  CraneModel model = paper_servo_model();
+  model.effects.of(Axis::slew).backlash = deg_to_rad(2.0);
+  model.effects.of(Axis::luff).backlash = deg_to_rad(1.0);
+  EXPECT_LT(replay_error_share(model), 0.02);
 }
 
 }  // namespace
