@@ -75,11 +75,21 @@ json figures_json(const GapFigures& f) {
                                         {"both", deg(f.full_chain_rms_rad)}}}};
 }
 
+// The keys of the parameters the runs do not pin down.
+json unidentified_json(const CandidateScore& s) {
+  json out = json::array();
+  for (std::size_t i = 0; i < s.identified.size() && i < s.candidate.params.size(); ++i) {
+    if (!s.identified[i]) out.push_back(user_param(s.candidate, s.candidate.params[i]).first);
+  }
+  return out;
+}
+
 json candidate_json(const CandidateScore& s) {
   json j = {{"effect", effect_name(s.candidate.effect)},
             {"stage", stage_name(s.candidate.stage())},
             {"axis", s.candidate.axis ? json(axis_name(*s.candidate.axis)) : json(nullptr)},
             {"params", effect_params_json(s.candidate, s.values)},
+            {"unidentified_params", unidentified_json(s)},
             {"insample_rms_deg", deg(s.insample_rms_rad)},
             {"insample_gap_removed_pct", s.insample_gap_removed_pct},
             {"heldout_scored", s.heldout_scored},
@@ -119,6 +129,7 @@ std::string params_text(const CandidateScore& s) {
     const double factor = user_param(s.candidate, p).second;
     out += (i ? ", " : "") + (s.candidate.axis ? std::string(axis_name(*s.candidate.axis)) + " " : "") +
            p.name + " ≈ " + format("%.3g", s.values[i] * factor) + unit_text(s.candidate, p);
+    if (i < s.identified.size() && !s.identified[i]) out += " (not pinned down by these runs)";
   }
   return out;
 }

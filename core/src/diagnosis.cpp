@@ -258,6 +258,7 @@ class Diagnoser {
       s.candidate = c;
       s.values = fit.values;
       s.fit_status = fit.status;
+      s.identified = detail::identified_params(data_, base.all, c, all_, fit);
       fit_group(base.all, fit, s);
       CraneModel m = base.all;
       apply_effect(s.group, s.group_values, m);

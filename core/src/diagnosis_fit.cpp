@@ -154,6 +154,28 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
   return fit;
 }
 
+std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel& base,
+                                    const EffectCandidate& c, const std::vector<std::size_t>& use,
+                                    const EffectFit& fit) {
+  constexpr double kProbe = 0.05;        // of the parameter's range
+  constexpr double kMinIncrease = 0.01;  // of the fit's loss
+  std::vector<bool> out(c.params.size(), true);
+  CraneModel trial = base;
+  for (std::size_t i = 0; i < c.params.size(); ++i) {
+    const double span = c.params[i].hi - c.params[i].lo;
+    bool flat = true;
+    for (double dir : {-1.0, 1.0}) {
+      std::vector<double> v = fit.values;
+      v[i] = std::clamp(v[i] + dir * kProbe * span, c.params[i].lo, c.params[i].hi);
+      if (v[i] == fit.values[i]) continue;
+      apply_effect(c, v, trial);
+      flat = flat && stage_loss(data, trial, c, use) - fit.loss < kMinIncrease * fit.loss;
+    }
+    out[i] = !flat;
+  }
+  return out;
+}
+
 SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run) {
   SwingError e;
   e.count = 2 * run.size();

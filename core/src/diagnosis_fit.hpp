@@ -39,6 +39,13 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
                      const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
                      int evaluations);
 
+// Per parameter of a fit: whether the runs pin it down. A parameter is unidentified when moving
+// it by 5 % of its range either way changes the loss by less than 1 % (e.g. a speed limit the
+// runs never reach in that direction).
+std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel& base,
+                                    const EffectCandidate& c, const std::vector<std::size_t>& use,
+                                    const EffectFit& fit);
+
 // Squared full-chain swing error of a model on a run, summed over both channels, and the number
 // of terms (2 per sample). A diverged run counts as an infinite error.
 struct SwingError {

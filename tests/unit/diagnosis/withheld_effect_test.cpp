@@ -133,6 +133,10 @@ TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
   EXPECT_EQ(r.selected[0].candidate.label(), "speed_saturation(slew)");
   EXPECT_EQ(r.selected[1].candidate.label(), "transport_delay(slew)");
   EXPECT_NEAR(r.selected[0].values[0], 6.5, 0.2);  // v_max, re-fitted with the delay
+  // These runs' negative moves never drive the amplifier to -6.5 V: v_min is flagged, not faked.
+  ASSERT_EQ(r.selected[0].identified.size(), 2u);
+  EXPECT_TRUE(r.selected[0].identified[0]);
+  EXPECT_FALSE(r.selected[0].identified[1]);
   EXPECT_NEAR(r.selected[1].values[0], 0.15, 0.01);
   EXPECT_NEAR(r.calibrated_model.actuators.of(Axis::slew).v_max_V, 6.5, 0.2);
   EXPECT_LT(rad_to_deg(r.heldout_rms_after_rad), 0.03);

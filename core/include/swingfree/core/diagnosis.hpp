@@ -50,6 +50,8 @@ struct DiagnosisOptions {
 struct CandidateScore {
   EffectCandidate candidate{};
   std::vector<double> values;  // fitted on every run, SI, one per candidate.params
+  // Per parameter: false where the runs do not pin it down (the loss is flat around the fit).
+  std::vector<bool> identified;
   double insample_rms_rad{0.0};  // full-chain swing RMS with the fit, on every run
   // Share (%) of the round's gap the candidate removes in its own stage (its group's share of the
   // localization times the part of the stage error it explains): in sample, the screening key,
