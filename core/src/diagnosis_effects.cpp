@@ -69,7 +69,10 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const CommandedRa
   if (servo) {
     add(EffectId::dead_zone, {{"v_deadzone", ParamUnit::volt, 0.0, std::max(1.5, 4.0 * p.v_deadzone_V)}});
     add(EffectId::amplifier_bias, {{"v_bias", ParamUnit::volt, p.v_bias_V - 1.5, p.v_bias_V + 1.5}});
-    add(EffectId::motor_lag, {{"tau", ParamUnit::second, 0.5 * p.tau_s, 1.0}});
+    // The servo's own motor time constant, and a lag of the command ahead of the servo: the
+    // servo's feedback hides most of a slower motor, so a lag seen at the joint may be either.
+    add(EffectId::motor_lag, {{"tau", ParamUnit::second, 0.5 * p.tau_s, 1.0},
+                              {"lag", ParamUnit::second, 0.0, 1.0}});
   } else {
     add(EffectId::dead_zone, {{"deadband", ParamUnit::joint_rate, 0.0, 0.3 * cmd.peak()}});
     add(EffectId::amplifier_bias,

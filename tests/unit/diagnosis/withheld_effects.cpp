@@ -53,6 +53,7 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
     case EffectId::motor_lag:
       if (is_servo) {
         set("tau", servo.tau_s, uniform(0.1, 0.3), 0.03);
+        set("lag", chain.lag_s, 0.0, 0.03);  // the candidate's command lag stays off
       } else {
         set("lag", chain.lag_s, uniform(0.1, 0.3), 0.03);
       }
