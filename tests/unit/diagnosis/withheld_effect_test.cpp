@@ -55,14 +55,6 @@ class WithheldEffect : public ::testing::TestWithParam<int> {};
 
 TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
   const EffectId effect = static_cast<EffectId>(GetParam());
-  if (effect == EffectId::backlash) {
-    // The simulator's backlash gives the joint its full drive rate the instant the gap closes
-    // without the swing impulse that such a velocity step gives the payload: replaying the
-    // payload on the same joint motion swings degrees differently, so runs generated with it put
-    // the gap in the payload stage. Stage separation is right to say so; the generator is not
-    // self-consistent for this effect until the simulator transmits the impulse.
-    GTEST_SKIP() << "simulated backlash is not consistent between the actuator and payload stages";
-  }
   const CraneModel nominal = paper_servo_model();
   std::mt19937 rng(100u + static_cast<unsigned>(GetParam()));
   const testing::WithheldEffect w = testing::withhold(effect, Axis::slew, nominal, rng);
