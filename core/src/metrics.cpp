@@ -25,11 +25,12 @@ double fraction_pct(double residual, double peak) {
 
 MetricsSpec make_metrics_spec(const CraneModel& model, double command_end_s,
                               const StartConfiguration& end, double residual_tolerance_pct,
-                              double position_tolerance_rad, double cable_tolerance_m) {
+                              double position_tolerance_rad, double cable_tolerance_m,
+                              double window_periods) {
   MetricsSpec s;
   s.command_end_s = command_end_s;
   const double period = pendulum_period_s(model.geometry, end.cable_m);
-  s.window_end_s = command_end_s + 4.0 * period;
+  s.window_end_s = command_end_s + window_periods * period;
   s.hold_from_s = command_end_s + period;
   s.target = {end.slew_rad, end.luff_rad, end.cable_m};
   s.tolerance = {position_tolerance_rad, position_tolerance_rad, cable_tolerance_m};

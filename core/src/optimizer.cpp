@@ -82,9 +82,20 @@ class Search {
     time_limit_s_ = t_s;
     early_success_ = false;
     found_feasible_ = false;
+    evaluations_since_feasible_ = 0;
   }
   double time_limit_s() const { return time_limit_s_; }
   bool found_feasible() const { return found_feasible_; }
+  // Whether the best feasible plan also meets the tolerances on the full residual window: one
+  // more simulation, counted as an evaluation, when trials are screened on a shorter one.
+  bool confirm_best_feasible() {
+    if (!found_feasible_ || screen_periods_ >= kResidualWindowPeriods) return found_feasible_;
+    ++evaluations_;
+    double worst_ratio = 0.0;
+    constraint_sum(encoding_.decode(best_feasible_.x.data(), best_feasible_.time_limit_s),
+                   kResidualWindowPeriods, &worst_ratio);
+    return worst_ratio <= 1.0;
+  }
   const Candidate& best_feasible() const { return best_feasible_; }
   double best_feasible_duration_s() const { return best_feasible_duration_s_; }
   // Drops the best feasible plan, so that the next time limit collects its own.
@@ -94,6 +105,10 @@ class Search {
   // infeasible) stop simulating there and return a lower bound above it: all that a ranking of
   // the best few needs. A local polish needs exact costs: kDivergedCost turns cutting off.
   void set_cut(double cut_above) { cut_above_ = cut_above; }
+  // min_time: the residual window, in periods, that trials are scored on (see constraint_cost).
+  void set_screen_periods(double periods) { screen_periods_ = periods; }
+  // min_time: a polish stops this many evaluations after its first feasible plan (< 0: never).
+  void set_stop_after_feasible(int evaluations) { stop_after_feasible_ = evaluations; }
 
   double cost(const double* x) {
     const ManeuverPlan plan = encoding_.decode(x, time_limit_s_);
@@ -158,11 +173,12 @@ class Search {
     }
   }
 
-  // min_time's cost: the sum of squared constraint ratios over the design cable lengths;
-  // feasible when every ratio is at most 1. Holding, not just ending, on target: a slew that
-  // creeps onto its target only at the window end is not done at tf (docs/optimizer.md).
-  double constraint_cost(const ManeuverPlan& plan, const double* x) {
-    double sum = 0.0, worst_ratio = 0.0;
+  // Sum of squared constraint ratios over the design cable lengths on a residual window of
+  // `periods` periods, and the largest ratio (*worst_ratio). A run sure to exceed cut_above_ and
+  // to be infeasible stops there and returns a lower bound; a diverged run costs kDivergedCost.
+  double constraint_sum(const ManeuverPlan& plan, double periods, double* worst_ratio) const {
+    double sum = 0.0;
+    *worst_ratio = 0.0;
     const MetricsStop stop = [&](const ManeuverMetrics& so_far) {
       // Cut only what is already infeasible: feasibility is decided exactly.
       double partial = sum, partial_worst = 0.0;
@@ -170,16 +186,27 @@ class Search {
       return partial > cut_above_ && partial_worst > 1.0;
     };
     for (double cable : cables_) {
-      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable, stop);
+      const ManeuverMetrics m = evaluate_plan_at_cable(r_, plan, r_.model, cable, stop, periods);
       double partial = sum, partial_worst = 0.0;
       add_constraint_ratios(m, &partial, &partial_worst);
-      if (!m.completed && partial > cut_above_ && partial_worst > 1.0) {
-        return std::min(partial, kDivergedCost);
+      if (!m.completed) {
+        *worst_ratio = kDivergedCost;  // an incomplete run is never feasible
+        return partial > cut_above_ && partial_worst > 1.0 ? std::min(partial, kDivergedCost)
+                                                           : kDivergedCost;
       }
-      if (!m.completed) return kDivergedCost;
-      add_constraint_ratios(m, &sum, &worst_ratio);
+      add_constraint_ratios(m, &sum, worst_ratio);
       if (!std::isfinite(sum)) return kDivergedCost;
     }
+    return sum;
+  }
+
+  // min_time's cost: the sum of squared constraint ratios over the design cable lengths;
+  // feasible when every ratio is at most 1. Holding, not just ending, on target: a slew that
+  // creeps onto its target only at the window end is not done at tf (docs/optimizer.md).
+  // Trials are scored on the screening window; confirm_best_feasible() checks the full one.
+  double constraint_cost(const ManeuverPlan& plan, const double* x) {
+    double worst_ratio = 0.0;
+    const double sum = constraint_sum(plan, screen_periods_, &worst_ratio);
     if (worst_ratio <= 1.0 && sum < best_feasible_.cost) {
       found_feasible_ = true;
       best_feasible_.cost = sum;
@@ -188,6 +215,10 @@ class Search {
       best_feasible_duration_s_ = plan.duration_s();
     }
     if (worst_ratio <= kEarlySuccessRatio) early_success_ = true;
+    if (found_feasible_ && stop_after_feasible_ >= 0 &&
+        ++evaluations_since_feasible_ > stop_after_feasible_) {
+      early_success_ = true;
+    }
     return sum;
   }
 
@@ -204,6 +235,9 @@ class Search {
   Candidate best_feasible_{};
   double best_feasible_duration_s_{0.0};
   double cut_above_{kDivergedCost};
+  double screen_periods_{kResidualWindowPeriods};
+  int stop_after_feasible_{-1};
+  int evaluations_since_feasible_{0};
 };
 
 // Global phase: the paper seeds and Halton points, best first.
@@ -284,8 +318,10 @@ std::vector<double> predict(const Candidate& previous, const Candidate& current,
 }
 
 // One predictor-corrector continuation on the duration from the feasible plan `from`: shorten
-// the time limit by a step, polish from the predicted plan, grow the step on success and halve
-// it on failure. Returns the last feasible plan, at its own duration (*duration_s).
+// the time limit by a step, polish from the predicted plan (trials scored on the screening
+// window, the polish ending soon after its first feasible plan), accept the best feasible plan
+// once it also holds on the full window, grow the step on success and halve it on failure.
+// Returns the last accepted plan, at its own duration (*duration_s).
 Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSettings& settings,
                     const Candidate& from, double from_duration_s, double* duration_s) {
   double current_duration = from_duration_s;
@@ -293,6 +329,8 @@ Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSet
   Candidate previous;
   const double floor_s = kinematic_lower_bound_s(r);
   double step = 0.05 * r.max_duration_s;
+  search.set_screen_periods(settings.min_time_screen_periods);
+  search.set_stop_after_feasible(settings.step_evaluations_after_feasible);
   while (step >= settings.min_time_resolution_s && !search.cancelled() && !search.budget_spent()) {
     const double limit = current_duration - step;
     if (limit <= floor_s) {
@@ -302,7 +340,7 @@ Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSet
     search.set_time_limit(limit);
     search.forget_feasible();
     search.polish(predict(previous, current, limit), settings.step_max_evaluations);
-    if (search.found_feasible()) {
+    if (search.confirm_best_feasible()) {
       previous = current;
       current_duration = search.best_feasible_duration_s();
       current = at_own_duration(search, search.best_feasible(), current_duration);
@@ -311,6 +349,8 @@ Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSet
       step *= 0.5;
     }
   }
+  search.set_screen_periods(kResidualWindowPeriods);
+  search.set_stop_after_feasible(-1);
   *duration_s = current_duration;
   return current;
 }

@@ -7,13 +7,13 @@ namespace swingfree {
 
 ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverPlan& plan,
                                        const CraneModel& model, double start_cable_m,
-                                       const MetricsStop& stop) {
+                                       const MetricsStop& stop, double window_periods) {
   StartConfiguration start = r.start, end = r.end;
   start.cable_m = start_cable_m;
   end.cable_m = r.end.cable_m + (start_cable_m - r.start.cable_m);
   const MetricsSpec spec =
       make_metrics_spec(model, plan.duration_s(), end, r.residual_tolerance_pct,
-                        r.position_tolerance_rad, r.cable_tolerance_m);
+                        r.position_tolerance_rad, r.cable_tolerance_m, window_periods);
   return evaluate_maneuver(model, plan.commands(), start, spec, r.sample_hz, stop);
 }
 

@@ -25,24 +25,30 @@ JointCommands slew_command(const BangCoastBang& b) {
 }
 
 TEST(Metrics, ResidualCostOfAFreePendulumIsItsMeanAmplitudeTimesTheWindow) {
-  // No command, a small initial tangential swing θ0: e = θ0 |cos ωt|, so over four periods
-  // Γ = θ0 · 4T · 2/π; the residual fraction is 100 % and the peak is θ0.
+  // No command, a small initial tangential swing θ0: e = θ0 |cos ωt|, so over n periods
+  // Γ = θ0 · nT · 2/π; the residual fraction is 100 % and the peak is θ0. A shorter (screening)
+  // window of 1.5 periods already sees the full amplitude: it is constant without damping.
   CraneModel model = paper_ideal_model();
   const double theta0 = 0.01;
   model.effects.initial_swing_tangential_rad = theta0;
   const StartConfiguration start = at(0, 45, 1.0);
-  const MetricsSpec spec = make_metrics_spec(model, 0.0, start, 1.0, deg_to_rad(0.1), 0.002);
   const double period = pendulum_period_s(model.geometry, 1.0);
-  EXPECT_NEAR(spec.window_end_s, 4.0 * period, 1e-12);
-  const ManeuverMetrics m = evaluate_maneuver(model, JointCommands{}, start, spec, 200.0);
-  ASSERT_TRUE(m.completed);
-  EXPECT_NEAR(m.residual_cost_rad_s, theta0 * 4.0 * period * 2.0 / kPi,
-              2e-3 * theta0 * 4.0 * period);
-  EXPECT_NEAR(m.peak_swing_tangential_rad, theta0, 1e-12);
-  EXPECT_NEAR(m.residual_fraction_tangential_pct, 100.0, 0.1);
-  EXPECT_NEAR(m.residual_amplitude_tangential_rad, theta0, 1e-5);
-  EXPECT_TRUE(std::isnan(m.settle_time_s));  // it never stops swinging
-  EXPECT_FALSE(m.any_saturated());
+  for (double periods : {kResidualWindowPeriods, 1.5}) {
+    SCOPED_TRACE(periods);
+    const MetricsSpec spec =
+        make_metrics_spec(model, 0.0, start, 1.0, deg_to_rad(0.1), 0.002, periods);
+    EXPECT_NEAR(spec.window_end_s, periods * period, 1e-12);
+    EXPECT_NEAR(spec.hold_from_s, period, 1e-12);
+    const ManeuverMetrics m = evaluate_maneuver(model, JointCommands{}, start, spec, 200.0);
+    ASSERT_TRUE(m.completed);
+    EXPECT_NEAR(m.residual_cost_rad_s, theta0 * periods * period * 2.0 / kPi,
+                2e-3 * theta0 * 4.0 * period);
+    EXPECT_NEAR(m.peak_swing_tangential_rad, theta0, 1e-12);
+    EXPECT_NEAR(m.residual_fraction_tangential_pct, 100.0, 0.1);
+    EXPECT_NEAR(m.residual_amplitude_tangential_rad, theta0, 1e-5);
+    EXPECT_TRUE(std::isnan(m.settle_time_s));  // it never stops swinging
+    EXPECT_FALSE(m.any_saturated());
+  }
 }
 
 TEST(Metrics, SlewServoStopsShortByItsDeadZone) {

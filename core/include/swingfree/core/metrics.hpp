@@ -15,17 +15,22 @@ namespace swingfree {
 // What a run is measured against.
 struct MetricsSpec {
   double command_end_s{0.0};  // tf: the latest axis' command end
-  double window_end_s{0.0};   // tf + 4 pendulum periods at the end cable length
+  double window_end_s{0.0};   // tf + window periods (normally 4) at the end cable length
   double hold_from_s{0.0};    // tf + 1 period: from here on the joints should hold their targets
   std::array<double, kAxisCount> target{};     // requested end joints: rad, rad, m
   std::array<double, kAxisCount> tolerance{};  // joint tolerance for settling: rad, rad, m
   double residual_tolerance_pct{1.0};          // swing tolerance for settling
 };
 
-// The residual window of seed eq 12 for commands ending at command_end_s, at the end cable length.
+// Length of the residual window of seed eq 12, in pendulum periods at the end cable length.
+inline constexpr double kResidualWindowPeriods = 4.0;
+
+// The residual window for commands ending at command_end_s, at the end cable length:
+// window_periods long (seed eq 12: kResidualWindowPeriods; a search may screen on fewer).
 MetricsSpec make_metrics_spec(const CraneModel& model, double command_end_s,
                               const StartConfiguration& end, double residual_tolerance_pct,
-                              double position_tolerance_rad, double cable_tolerance_m);
+                              double position_tolerance_rad, double cable_tolerance_m,
+                              double window_periods = kResidualWindowPeriods);
 
 // Swing angles are measured from the direction a payload at rest hangs in (straight down unless
 // there is wind). "During" means samples at t <= tf, "residual" samples in (tf, window end].

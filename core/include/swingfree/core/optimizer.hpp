@@ -17,7 +17,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/3";
+inline constexpr const char* kSolverVersion = "swingfree-opt/4";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -30,11 +30,19 @@ struct OptimizerSettings {
   int polished_starts{3};         // best start points polished locally
   int local_max_evaluations{200};  // per local polish
   int max_evaluations{4000};       // over all phases
-  double min_time_resolution_s{0.005};  // min_time stops once its time step is below this
+  double min_time_resolution_s{0.01};  // min_time stops once its time step is below this
   int step_max_evaluations{80};  // per min_time continuation polish (one shortening step)
   // min_time continuation chains, each from another start point feasible at max_duration; the
   // shortest result wins. More chains cost evaluations and never lengthen the result.
   int min_time_chains{1};
+  // Residual window, in pendulum periods, that continuation trials are scored on; the plan a
+  // step accepts is checked on the full window (kResidualWindowPeriods). The residual amplitude
+  // of the undamped pendulum shows within the first periods; only the joints' slow creep needs
+  // the full window.
+  double min_time_screen_periods{1.5};
+  // A continuation polish ends this many evaluations after its first feasible plan (< 0: runs
+  // to its ftol or budget).
+  int step_evaluations_after_feasible{10};
 };
 
 struct SolverInfo {
