@@ -374,7 +374,7 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     search.set_time_limit(r.max_duration_s);
     search.forget_feasible();
     search.polish(starts[i].x, settings.local_max_evaluations);
-    if (!search.found_feasible()) continue;
+    if (!search.confirm_best_feasible()) continue;
     double duration = 0.0;
     const Candidate end = run_chain(search, r, settings, search.best_feasible(),
                                     search.best_feasible_duration_s(), &duration);

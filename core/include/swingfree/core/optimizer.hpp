@@ -42,7 +42,7 @@ struct OptimizerSettings {
   double min_time_screen_periods{1.5};
   // A continuation polish ends this many evaluations after its first feasible plan (< 0: runs
   // to its ftol or budget).
-  int step_evaluations_after_feasible{10};
+  int step_evaluations_after_feasible{8};
 };
 
 struct SolverInfo {
