@@ -30,7 +30,7 @@ struct OptimizerSettings {
   int polished_starts{3};         // best start points polished locally
   int local_max_evaluations{200};  // per local polish
   int max_evaluations{4000};       // over all phases
-  double min_time_resolution_s{0.01};  // min_time stops once its time step is below this
+  double min_time_resolution_s{0.02};  // min_time stops once its time step is below this
   int step_max_evaluations{80};  // per min_time continuation polish (one shortening step)
   // min_time continuation chains, each from another start point feasible at max_duration; the
   // shortest result wins. More chains cost evaluations and never lengthen the result.
