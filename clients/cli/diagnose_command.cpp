@@ -5,12 +5,11 @@
 #include <iostream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "cli_args.hpp"
 #include "cli_io.hpp"
 #include "diagnosis_html.hpp"
 #include "interrupt.hpp"
+#include "progress_line.hpp"
 #include "subcommands.hpp"
 #include "swingfree/api/diagnosis_json.hpp"
 #include "swingfree/api/diagnosis_runs.hpp"
@@ -116,13 +115,14 @@ int run_diagnose(std::span<const std::string> argv) {
   {
     const InterruptGuard guard;
     try {
-      // Progress on a terminal only: one line, rewritten per step.
-      const bool tty = isatty(STDERR_FILENO) != 0;
-      report = diagnose(nominal, runs, options, [tty](const std::string& step, double fraction) {
-        if (tty) std::fprintf(stderr, "\r\033[K%3.0f %% %s", 100.0 * fraction, step.c_str());
+      ProgressLine progress;
+      report = diagnose(nominal, runs, options, [&](const std::string& step, double fraction) {
+        char text[160];
+        std::snprintf(text, sizeof text, "diagnose: %3.0f %% %s", 100.0 * fraction, step.c_str());
+        progress.show(text, static_cast<long>(fraction * 10.0));
         return !interrupted();
       });
-      if (tty) std::fprintf(stderr, "\r\033[K");
+      progress.finish();
     } catch (const DiagnosisCancelled&) {
       std::cerr << "swingfree diagnose: interrupted; nothing written\n";
       return kInterruptedExitCode;
