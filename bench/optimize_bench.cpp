@@ -1,7 +1,9 @@
 // Wall time and cost evaluations of one optimization of the seed paper's test maneuver (slew
 // 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) on the servo model with saturation allowed, for both
 // objectives (max_duration 4.7 s for residual, 5 s for min_time: the bounds of the tests and
-// docs/optimizer.md). Each iteration is a full optimize() call.
+// docs/optimizer.md). Each iteration is a full optimize() call. BM_MinTimeOverBounds: min_time from
+// the nine max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms),
+// kept out of the `Optimize` filter because it takes ~8 s.
 #include <benchmark/benchmark.h>
 
 #include "swingfree/core/optimizer.hpp"
@@ -9,19 +11,19 @@
 namespace swingfree {
 namespace {
 
-ManeuverRequest paper_request(Objective objective) {
+ManeuverRequest paper_request(Objective objective, double max_duration_s) {
   ManeuverRequest r;
   r.start = {0.0, deg_to_rad(65.0), 1.0};
   r.end = {deg_to_rad(40.0), deg_to_rad(35.0), 1.0};
   r.model = paper_servo_model();
   r.objective = objective;
   r.saturation = Saturation::allowed;
-  r.max_duration_s = objective == Objective::residual ? 4.7 : 5.0;
+  r.max_duration_s = max_duration_s;
   return r;
 }
 
-void run(benchmark::State& state, Objective objective) {
-  const ManeuverRequest r = paper_request(objective);
+void run(benchmark::State& state, Objective objective, double max_duration_s) {
+  const ManeuverRequest r = paper_request(objective, max_duration_s);
   ManeuverResult res;
   for (auto _ : state) {
     res = optimize(r);
@@ -31,13 +33,21 @@ void run(benchmark::State& state, Objective objective) {
   state.counters["evaluations"] = res.solver.evaluations;
   state.counters["residual_pct"] = res.metrics_servo.max_residual_fraction_pct();
   state.counters["duration_s"] = res.duration_s;
+  state.counters["feasible"] = res.solver.feasible;
 }
 
-void BM_OptimizeResidual(benchmark::State& state) { run(state, Objective::residual); }
-void BM_OptimizeMinTime(benchmark::State& state) { run(state, Objective::min_time); }
+void BM_OptimizeResidual(benchmark::State& state) { run(state, Objective::residual, 4.7); }
+void BM_OptimizeMinTime(benchmark::State& state) { run(state, Objective::min_time, 5.0); }
+void BM_MinTimeOverBounds(benchmark::State& state) {
+  run(state, Objective::min_time, static_cast<double>(state.range(0)) / 100.0);
+}
 
 BENCHMARK(BM_OptimizeResidual)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_OptimizeMinTime)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_MinTimeOverBounds)
+    ->ArgsProduct({{470, 480, 490, 495, 500, 505, 510, 520, 550}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace swingfree
