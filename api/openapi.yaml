@@ -104,6 +104,64 @@ paths:
               schema: {type: string}
         '400': {$ref: '#/components/responses/BadRequest'}
         '404': {$ref: '#/components/responses/NotFound'}
+  /v1/diagnoses:
+    post:
+      summary: Diagnose the sim-to-real gap of measured runs
+      description: >
+        A job like a maneuver (same queue, same job resource, same cache by canonical key):
+        where the gap between the nominal model and the runs lies, which effect of the library
+        causes it, and how far it shrinks on held-out runs (docs/diagnosis.md). Cached: 200 with
+        the diagnosis; otherwise 202 with its job. `wait` as for maneuvers.
+      parameters:
+        - name: wait
+          in: query
+          required: false
+          schema: {type: number, minimum: 0, maximum: 60, default: 0}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/DiagnosisRequest'}
+      responses:
+        '200':
+          description: The diagnosis, from the cache or computed within `wait`.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Diagnosis'}
+        '202':
+          description: Accepted; the job computing it.
+          headers:
+            Location:
+              schema: {type: string}
+              description: /v1/jobs/{id}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '503':
+          description: The job queue is full; retry after the given seconds.
+          headers:
+            Retry-After:
+              schema: {type: integer}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /v1/diagnoses/{key}:
+    get:
+      summary: A finished diagnosis
+      parameters:
+        - name: key
+          in: path
+          required: true
+          schema: {type: string, pattern: '^[0-9a-f]{64}$'}
+      responses:
+        '200':
+          description: The diagnosis report.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Diagnosis'}
+        '404': {$ref: '#/components/responses/NotFound'}
   /v1/jobs/{id}:
     get:
       summary: Get a job's state
@@ -342,6 +400,43 @@ components:
                 - {type: array, items: {type: number}, minItems: 2, maxItems: 2}
                 - {type: 'null'}
             sample_hz: {type: number, description: command history samples per second}
+    DiagnosisRequest:
+      type: object
+      required: [model, runs]
+      additionalProperties: false
+      properties:
+        model:
+          description: The nominal model, a preset name or a model JSON object.
+          oneOf:
+            - {type: string}
+            - {type: object}
+        runs:
+          type: array
+          minItems: 2
+          items:
+            type: object
+            required: [name, csv]
+            additionalProperties: false
+            properties:
+              name: {type: string}
+              csv: {type: string, description: a run-log CSV (docs/cli.md), measured or simulated}
+        holdout:
+          type: array
+          items: {type: string}
+          description: names of the runs to score on; default leave-one-run-out
+        max_effects: {type: integer, minimum: 0, maximum: 14}
+    Diagnosis:
+      type: object
+      required: [key, url, version, created_at, report]
+      properties:
+        key: {type: string}
+        url: {type: string}
+        version: {type: string}
+        created_at: {type: string, format: date-time}
+        report:
+          type: object
+          description: report.json of `swingfree diagnose` (docs/diagnosis.md)
+          required: [where, localization, candidates, verdict]
     Commands:
       type: object
       required: [sample_hz, t, slew_rate, luff_rate, hoist_rate]
@@ -386,5 +481,6 @@ components:
         created_at: {type: string, format: date-time}
         started_at: {type: [string, 'null'], format: date-time}
         finished_at: {type: [string, 'null'], format: date-time}
-        maneuver_url: {type: string, description: present when done}
+        maneuver_url: {type: string, description: present when a maneuver job is done}
+        diagnosis_url: {type: string, description: present when a diagnosis job is done}
         error: {type: string, description: the reason, when failed or cancelled}

@@ -21,6 +21,7 @@ add_library(swingfree_server_lib
   src/simulation_solver.cpp
   src/solver_registry.cpp
   src/optimizer_solver.cpp
+  src/diagnosis_jobs.cpp
   src/simulate_endpoint.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )

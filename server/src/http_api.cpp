@@ -10,6 +10,7 @@
 #include "swingfree/api/json_reader.hpp"
 #include "swingfree/api/model_json.hpp"
 #include "swingfree/server/commands_csv.hpp"
+#include "swingfree/server/diagnosis_jobs.hpp"
 #include "swingfree/server/openapi_document.hpp"
 #include "swingfree/server/routes.hpp"
 #include "swingfree/server/solver_registry.hpp"
@@ -65,6 +66,7 @@ json optional_time(const std::optional<std::int64_t>& unix_ms) {
 
 std::string job_url(std::int64_t id) { return "/v1/jobs/" + std::to_string(id); }
 std::string maneuver_url(const std::string& key) { return "/v1/maneuvers/" + key; }
+std::string diagnosis_url(const std::string& key) { return "/v1/diagnoses/" + key; }
 
 json job_json(const JobRecord& job) {
   json j = {{"id", job.id},
@@ -76,7 +78,13 @@ json job_json(const JobRecord& job) {
             {"created_at", rfc3339(job.created_at_ms)},
             {"started_at", optional_time(job.started_at_ms)},
             {"finished_at", optional_time(job.finished_at_ms)}};
-  if (job.state == JobState::done) j["maneuver_url"] = maneuver_url(job.key);
+  if (job.state == JobState::done) {
+    if (is_diagnosis_request_text(job.request)) {
+      j["diagnosis_url"] = diagnosis_url(job.key);
+    } else {
+      j["maneuver_url"] = maneuver_url(job.key);
+    }
+  }
   if (!job.error.empty()) j["error"] = job.error;
   return j;
 }
@@ -93,6 +101,13 @@ std::string maneuver_body(const ManeuverRecord& m) {
   body += m.result;
   body += "}";
   return body;
+}
+
+// A diagnosis result: the report, without the (large) runs it was computed from.
+std::string diagnosis_body(const ManeuverRecord& m) {
+  return "{\"key\":" + json(m.key).dump() + ",\"url\":" + json(diagnosis_url(m.key)).dump() +
+         ",\"version\":" + json(m.solver_version).dump() + ",\"created_at\":\"" +
+         rfc3339(m.created_at_ms) + "\",\"report\":" + m.result + "}";
 }
 
 std::int64_t job_id_param(const httplib::Request& req) {
@@ -143,14 +158,17 @@ bool wants_csv(const httplib::Request& req) {
 void HttpApi::install(httplib::Server& server) {
   using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
 
-  const auto submit = [this](const httplib::Request& req, httplib::Response& res) {
+  // A canonical request: from the cache (200), or its job (202 + Location), waiting up to
+  // ?wait= seconds for the job to end.
+  const auto answer_request = [this](const httplib::Request& req, httplib::Response& res,
+                                     const json& canonical,
+                                     std::string (*body_of)(const ManeuverRecord&)) {
     const double wait_s = number_param(req, "wait", 0, kMaxWait_s, 0);
-    const json canonical = solver_.canonicalize(api::parse_json_text(req.body));
     const std::string request_text = canonical.dump();
     const std::string key = maneuver_key(solver_, request_text);
     if (auto cached = store_.find_maneuver(key)) {
       metrics_.count_cache(true);
-      res.set_content(maneuver_body(*cached), kJson);
+      res.set_content(body_of(*cached), kJson);
       return;
     }
     metrics_.count_cache(false);
@@ -160,7 +178,7 @@ void HttpApi::install(httplib::Server& server) {
       if (waited) job = *waited;
       if (job.state == JobState::done) {
         if (auto done = store_.find_maneuver(key)) {
-          res.set_content(maneuver_body(*done), kJson);
+          res.set_content(body_of(*done), kJson);
           return;
         }
       }
@@ -170,12 +188,32 @@ void HttpApi::install(httplib::Server& server) {
     res.set_content(job_json(job).dump(), kJson);
   };
 
+  const auto submit = [this, answer_request](const httplib::Request& req, httplib::Response& res) {
+    answer_request(req, res, solver_.canonicalize(api::parse_json_text(req.body)), maneuver_body);
+  };
+
+  const auto submit_diagnosis = [answer_request](const httplib::Request& req,
+                                                 httplib::Response& res) {
+    answer_request(req, res, canonical_diagnosis_request(api::parse_json_text(req.body)),
+                   diagnosis_body);
+  };
+
+  const auto get_diagnosis = [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string key = req.matches[1].str();
+    const auto m = store_.find_maneuver(key);
+    if (!m || m->solver_version != kDiagnosisVersion) {
+      throw HttpError(404, "not_found", "no diagnosis with key '" + key + "'", "key");
+    }
+    res.set_content(diagnosis_body(*m), kJson);
+  };
+
   const auto list_maneuvers = [this](const httplib::Request& req, httplib::Response& res) {
     const auto limit = static_cast<std::size_t>(number_param(req, "limit", 1, 1000, 100));
     const std::string cursor = req.has_param("cursor") ? req.get_param_value("cursor") : "";
     const auto rows = store_.list_maneuvers(limit, cursor);
     json items = json::array();
     for (const auto& r : rows) {
+      if (r.solver_version == kDiagnosisVersion) continue;  // a diagnosis, not a maneuver
       items.push_back({{"key", r.key},
                        {"url", maneuver_url(r.key)},
                        {"solver_version", r.solver_version},
@@ -189,7 +227,9 @@ void HttpApi::install(httplib::Server& server) {
     const std::string key = req.matches[1].str();
     const bool csv = wants_csv(req);
     const auto m = store_.find_maneuver(key);
-    if (!m) throw HttpError(404, "not_found", "no maneuver with key '" + key + "'", "key");
+    if (!m || m->solver_version == kDiagnosisVersion) {
+      throw HttpError(404, "not_found", "no maneuver with key '" + key + "'", "key");
+    }
     if (csv) {
       res.set_content(commands_csv(json::parse(m->result)), "text/csv");
     } else {
@@ -255,6 +295,8 @@ void HttpApi::install(httplib::Server& server) {
     Handler h;
     switch (route.id) {
       case RouteId::submit_maneuver: h = submit; break;
+      case RouteId::submit_diagnosis: h = submit_diagnosis; break;
+      case RouteId::get_diagnosis: h = get_diagnosis; break;
       case RouteId::list_maneuvers: h = list_maneuvers; break;
       case RouteId::get_maneuver: h = get_maneuver; break;
       case RouteId::get_job: h = get_job; break;

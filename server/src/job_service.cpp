@@ -222,7 +222,7 @@ void JobService::run_job(std::int64_t id, ActiveJob& active) {
       evaluations = (*solver_info)["evaluations"].get<std::int64_t>();
     }
     const storage::ManeuverRecord maneuver{job->key, job->request, result.dump(), now_ms,
-                                           solver_.version()};
+                                           solver_.result_version(nlohmann::json::parse(job->request))};
     store_.complete_job(id, maneuver, evaluations, now_ms);
   }
   metrics_.observe_job(run_s, outcome);

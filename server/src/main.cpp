@@ -10,20 +10,20 @@
 #include <memory>
 #include <thread>
 
+#include "swingfree/server/diagnosis_jobs.hpp"
 #include "swingfree/server/http_api.hpp"
 #include "swingfree/server/server_config.hpp"
 #include "swingfree/server/solver_registry.hpp"
 
 namespace {
 
-using swingfree::server::ManeuverSolver;
-
 // HTTP connections served at once: keep-alive clients each hold a thread, and `?wait=` blocks one.
 constexpr std::size_t kHttpThreads = 32;
 
 int run(const swingfree::server::ServerConfig& config) {
   namespace fs = std::filesystem;
-  const std::unique_ptr<ManeuverSolver> solver = swingfree::server::make_solver(config.solver);
+  // Maneuvers by the configured solver, diagnoses (POST /v1/diagnoses) by the same workers.
+  swingfree::server::ServiceSolver solver(swingfree::server::make_solver(config.solver));
   const std::size_t workers =
       config.workers ? config.workers : std::max(1u, std::thread::hardware_concurrency());
 
@@ -32,7 +32,7 @@ int run(const swingfree::server::ServerConfig& config) {
   swingfree::storage::ConnectionPool pool(config.db_path, kHttpThreads + workers);
   swingfree::storage::ManeuverStore store(pool);
   swingfree::server::Metrics metrics;
-  swingfree::server::JobService jobs(store, *solver, metrics,
+  swingfree::server::JobService jobs(store, solver, metrics,
                                      {workers, config.queue_limit, config.job_timeout_s});
 
   httplib::Server http;
@@ -40,7 +40,7 @@ int run(const swingfree::server::ServerConfig& config) {
   http.set_keep_alive_max_count(10000);
   // Without TCP_NODELAY, Nagle's algorithm and delayed ACKs add ~40 ms to small responses.
   http.set_tcp_nodelay(true);
-  swingfree::server::HttpApi api(store, jobs, *solver, metrics);
+  swingfree::server::HttpApi api(store, jobs, solver, metrics);
   api.install(http);
 
   const int port = config.port == 0 ? http.bind_to_any_port(config.host)
@@ -66,7 +66,7 @@ int run(const swingfree::server::ServerConfig& config) {
   signals.detach();
 
   std::printf("listening on %s:%d (solver %s, %zu workers, db %s)\n", config.host.c_str(), port,
-              solver->version().c_str(), workers, config.db_path.c_str());
+              solver.version().c_str(), workers, config.db_path.c_str());
   std::fflush(stdout);
   const bool ok = http.listen_after_bind();
   jobs.stop();

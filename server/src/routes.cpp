@@ -7,6 +7,8 @@ const std::vector<Route>& routes() {
       {RouteId::submit_maneuver, "POST", "/v1/maneuvers", "/v1/maneuvers"},
       {RouteId::list_maneuvers, "GET", "/v1/maneuvers", "/v1/maneuvers"},
       {RouteId::get_maneuver, "GET", "/v1/maneuvers/{key}", "/v1/maneuvers/([^/]+)"},
+      {RouteId::submit_diagnosis, "POST", "/v1/diagnoses", "/v1/diagnoses"},
+      {RouteId::get_diagnosis, "GET", "/v1/diagnoses/{key}", "/v1/diagnoses/([^/]+)"},
       {RouteId::get_job, "GET", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
       {RouteId::cancel_job, "DELETE", "/v1/jobs/{id}", "/v1/jobs/([^/]+)"},
       {RouteId::simulate, "POST", "/v1/simulate", "/v1/simulate"},

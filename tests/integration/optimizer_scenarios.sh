@@ -113,5 +113,43 @@ scenario_precompute_bad_grid() {
   [[ ! -s "$DB" || "$(sql 'SELECT count(*) FROM maneuvers')" == 0 ]] || fail "a bad grid wrote maneuvers"
 }
 
+# The seed paper's story as a service job: runs flown on the servo crane, diagnosed against ideal
+# actuators, name the actuators' speed saturation.
+scenario_diagnosis_job() {
+  local i=0 spec
+  for spec in '{"slew": {"tp1": 1.7, "tp2": 1.9, "tf": 4.6, "dist": 40}, "luff": {"tp1": 1.8, "tp2": 1.7, "tf": 4.0, "dist": -30}}' \
+              '{"slew": {"tp1": 1.5, "tp2": 1.5, "tf": 4.0, "dist": -35}, "luff": {"tp1": 1.2, "tp2": 1.2, "tf": 3.0, "dist": 20}}' \
+              '{"slew": {"tp1": 2.0, "tp2": 2.0, "tf": 5.0, "dist": 45}, "luff": {"tp1": 1.0, "tp2": 1.0, "tf": 2.5, "dist": 10}}'; do
+    i=$((i + 1))
+    echo "$spec" > "$WORK/bcb$i.json"
+    "$CLI_BIN" simulate --model paper-servo --bcb "$WORK/bcb$i.json" --start 0,50,1 \
+      --out "$WORK/run$i.csv" || fail "simulate run $i"
+  done
+  jq -n --rawfile r1 "$WORK/run1.csv" --rawfile r2 "$WORK/run2.csv" --rawfile r3 "$WORK/run3.csv" \
+    '{model: "paper-ideal", runs: [{name: "r1", csv: $r1}, {name: "r2", csv: $r2}, {name: "r3", csv: $r3}]}' \
+    > "$WORK/diagnosis.json"
+  start_server --workers 2
+  local status
+  status=$(request POST /v1/diagnoses --data-binary @"$WORK/diagnosis.json")
+  expect_status "$status" 202 "submit diagnosis"
+  local id
+  id=$(field .id)
+  wait_job_state "$id" done 300
+  local url
+  url=$(field .diagnosis_url)
+  [[ "$url" == /v1/diagnoses/* ]] || fail "job has no diagnosis_url: $(body)"
+  expect_status "$(request GET "$url")" 200 "GET diagnosis"
+  jq -e '.report.where.stage == "actuator" and (.report.verdict.effects | index("speed_saturation"))' \
+    "$WORK/body" > /dev/null || fail "verdict: $(jq -c '{where: .report.where, verdict: .report.verdict}' "$WORK/body")"
+  # Cached: the same body answers 200 at once; it is not a maneuver.
+  expect_status "$(request POST /v1/diagnoses --data-binary @"$WORK/diagnosis.json")" 200 "cached diagnosis"
+  expect_status "$(request GET "/v1/maneuvers/${url##*/}")" 404 "diagnosis as a maneuver"
+  expect_status "$(request GET /v1/maneuvers)" 200 "list"
+  [[ "$(field '.maneuvers | length')" == 0 ]] || fail "the diagnosis is listed as a maneuver"
+  # Bad input names the field.
+  expect_status "$(request POST /v1/diagnoses --data-binary '{"model": "paper-ideal", "runs": [{"name": "a", "csv": "t,x\n0,1\n"}]}')" 400 "bad run"
+  [[ "$(field .error.path)" == "runs[0].csv"* ]] || fail "bad run path: $(body)"
+}
+
 "scenario_$SCENARIO"
 echo "PASS: $SCENARIO"

@@ -16,8 +16,8 @@ class Server;
 
 namespace swingfree::server {
 
-// Largest request body accepted; larger ones get 413.
-inline constexpr std::size_t kMaxBodyBytes = 1 << 20;
+// Largest request body accepted (a diagnosis carries its run logs); larger ones get 413.
+inline constexpr std::size_t kMaxBodyBytes = 4 << 20;
 // Longest `?wait=` a client may ask a POST /v1/maneuvers to block, s.
 inline constexpr double kMaxWait_s = 60.0;
 

@@ -36,6 +36,13 @@ class ManeuverSolver {
   // Throws std::exception on failure; its what() becomes the job's error.
   virtual nlohmann::json solve(const nlohmann::json& canonical_request,
                                const ProgressFn& progress, const StopFn& should_stop) = 0;
+
+  // The version stored with the result of a canonical request: version() unless a solver
+  // computes several kinds of result.
+  virtual std::string result_version(const nlohmann::json& canonical_request) const {
+    (void)canonical_request;
+    return version();
+  }
 };
 
 }  // namespace swingfree::server

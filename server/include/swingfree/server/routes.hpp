@@ -12,6 +12,8 @@ enum class RouteId {
   submit_maneuver,
   list_maneuvers,
   get_maneuver,
+  submit_diagnosis,
+  get_diagnosis,
   get_job,
   cancel_job,
   simulate,
