@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Cache-hit throughput and latency of swingfree-server on loopback, measured with wrk.
 # usage: scripts/bench_http.sh [BUILD_DIR] [DURATION_S] [CONNECTIONS]
-# Starts the server on a free port with a temporary database, computes one maneuver, then runs
-# wrk against GET /v1/maneuvers/{key} and against POST /v1/maneuvers of the same request (both
-# cache hits). Prints requests/s and p50/p99 latency for each; docs/benchmarks.md ("Service")
-# records the figures.
+# Starts the server (its default solver, the optimizer) on a free port with a temporary database,
+# computes one maneuver, then runs wrk against GET /v1/maneuvers/{key} and against POST
+# /v1/maneuvers of the same request (both cache hits). Prints requests/s and p50/p99 latency for
+# each; docs/benchmarks.md ("Service") records the figures.
 set -euo pipefail
 
 BUILD_DIR=${1:-build}
@@ -18,7 +18,7 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/swingfree-bench.XXXXXX")
 PID=""
 trap '[[ -n "$PID" ]] && kill "$PID" 2>/dev/null; wait 2>/dev/null; rm -rf "$WORK"' EXIT
 
-"$SERVER" --host 127.0.0.1 --port 0 --db "$WORK/bench.db" --solver simulate > "$WORK/out" 2>&1 &
+"$SERVER" --host 127.0.0.1 --port 0 --db "$WORK/bench.db" > "$WORK/out" 2>&1 &
 PID=$!
 PORT=""
 for _ in $(seq 100); do
@@ -29,8 +29,10 @@ done
 [[ -n "$PORT" ]] || { echo "server did not start: $(cat "$WORK/out")" >&2; exit 1; }
 BASE="http://127.0.0.1:$PORT"
 
-REQUEST='{"start":{"slew":0,"luff":65,"hoist":1.0},"end":{"slew":40,"luff":35,"hoist":1.0},"model":"paper-servo","options":{"max_duration":4.7}}'
-KEY=$(curl -s -X POST --data-binary "$REQUEST" "$BASE/v1/maneuvers?wait=30" | jq -r .key)
+# The paper's test maneuver, optimized once by the service's optimizer; then only cache hits.
+REQUEST='{"start":{"slew":0,"luff":65,"hoist":1.0},"end":{"slew":40,"luff":35,"hoist":1.0},"model":"paper-servo","objective":"residual","options":{"max_duration":4.7}}'
+KEY=$(curl -s -X POST -H 'Content-Type: application/json' --data-binary "$REQUEST" \
+  "$BASE/v1/maneuvers?wait=60" | jq -r .key)
 [[ ${#KEY} == 64 ]] || { echo "could not compute the benchmark maneuver" >&2; exit 1; }
 BYTES=$(curl -s "$BASE/v1/maneuvers/$KEY" | wc -c)
 
