@@ -1,8 +1,8 @@
-// A stand-in ManeuverSolver that does real but simple work: it flies one fixed bang-coast-bang
-// maneuver (no optimization) on a preset crane model and reports the run. The service runs on it
-// until the optimizer's adapter is plugged in, and the integration tests keep using it because
-// `options.simulated_duration` makes a job's run time controllable (seconds of work for kill -9,
-// cancel and timeout scenarios).
+// A test ManeuverSolver (`--solver simulate`) that does real but simple work: it flies one fixed
+// bang-coast-bang maneuver (no optimization) on a preset crane model and reports the run. The
+// integration tests use it because `options.simulated_duration` makes a job's run time
+// controllable (seconds of work for kill -9, cancel and timeout scenarios); the service's default
+// solver is the optimizer (optimizer_solver.hpp).
 //
 // Request (every field but start and end optional):
 //   {"start": {"slew": deg, "luff": deg, "hoist": m}, "end": {...},
