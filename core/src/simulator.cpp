@@ -13,7 +13,8 @@ namespace swingfree {
 
 namespace {
 
-// State layout: per axis kAxisStates values, then the swing (tangential, radial and rates).
+// State layout: per axis kAxisStates values (kExactAxisStates without drive-chain effects), then
+// the swing (tangential, radial and their rates).
 enum AxisState {
   kMotorAngle = 0,  // servo: motor angle relative to its start (rad)
   kMotorRate,       // servo: motor rate (rad/s)
@@ -22,9 +23,17 @@ enum AxisState {
   kJointTravel,     // joint travel after scale and backlash (only with backlash)
   kAxisStates
 };
-constexpr int kSwingBase = kAxisStates * kAxisCount;
-constexpr int kStateSize = kSwingBase + 4;
-using State = std::array<double, kStateSize>;
+constexpr int kExactAxisStates = kLaggedRate;
+
+// The state of a run. kExact: no axis has a drive-chain effect (the common case and the
+// optimizer's inner loop), so the chain's states are left out and its steps skipped; what remains
+// is computed by the same arithmetic in both layouts, so both give the same bits.
+template <bool kExact>
+struct Layout {
+  static constexpr int kPerAxis = kExact ? kExactAxisStates : kAxisStates;
+  static constexpr int kSwingBase = kPerAxis * kAxisCount;
+  using State = std::array<double, kSwingBase + 4>;
+};
 
 // Coulomb friction switches sign smoothly across this band of motor speed, so that the ODE stays
 // smooth enough for the fixed step (its stiffness is Km * F / (tau * band)).
@@ -86,6 +95,16 @@ AxisMotion through_backlash(double gap, const AxisMotion& drive, double joint, d
   return {joint, *joint_rate, share * drive.acc + share_rate * drive.rate};
 }
 
+// True where the effects leave an axis' drive chain exact (every field at its default). The
+// transport delay does not count: it shifts the command pieces, in either layout.
+bool is_exact_drive(const AxisEffects& e) {
+  const AxisEffects exact{};
+  return e.deadband == exact.deadband && e.rate_bias == exact.rate_bias &&
+         e.rate_max == exact.rate_max && e.rate_min == exact.rate_min && e.lag_s == exact.lag_s &&
+         e.coulomb_friction_V == exact.coulomb_friction_V && e.backlash == exact.backlash &&
+         e.scale == exact.scale;
+}
+
 class RunDynamics {
  public:
   RunDynamics(const CraneModel& model, const StartConfiguration& start) : model_(model) {
@@ -101,25 +120,33 @@ class RunDynamics {
       d.joint_per_motor = joint_per_servo_rad / d.params.gear_ratio;
       d.start = starts[a];
       if (servo) servo_rest_position_error(d.params, &d.rest_error_rad);
+      exact_drive_ = exact_drive_ && is_exact_drive(d.effects);
     }
   }
 
-  // Joint motion of axis a at time t on the (delayed) command piece seg; fills the axis' state
-  // derivatives in dx.
-  AxisMotion axis_motion(int a, double t, const RateSegment& seg, const State& x,
+  // True where no axis has a drive-chain effect (Layout<true> then holds the run).
+  bool exact_drive() const { return exact_drive_; }
+
+  // Joint motion of axis a at time t on the (delayed) command piece seg, from the axis' states s;
+  // fills their derivatives in dx.
+  template <bool kExact>
+  AxisMotion axis_motion(int a, double t, const RateSegment& seg, const double* s,
                          double* dx) const {
     const AxisDrive& d = drive_[a];
     const AxisEffects& e = d.effects;
-    const double* s = &x[kAxisStates * a];
 
     // Conditioned command, optionally lagged.
-    const Conditioned c = condition(e, seg.rate(t), seg.slope);
-    double u = c.rate, du = c.slope;
-    if (e.lag_s > 0.0) {
-      u = s[kLaggedRate];
-      du = (c.rate - u) / e.lag_s;
+    double u = seg.rate(t), du = seg.slope;
+    if constexpr (!kExact) {
+      const Conditioned c = condition(e, u, du);
+      u = c.rate;
+      du = c.slope;
+      if (e.lag_s > 0.0) {
+        u = s[kLaggedRate];
+        du = (c.rate - u) / e.lag_s;
+      }
+      dx[kLaggedRate] = e.lag_s > 0.0 ? du : 0.0;
     }
-    dx[kLaggedRate] = e.lag_s > 0.0 ? du : 0.0;
     dx[kCommandDone] = u;
 
     // Actuator.
@@ -128,7 +155,7 @@ class RunDynamics {
       const double motor_angle = s[kMotorAngle], motor_rate = s[kMotorRate];
       const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
       double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
-      if (e.coulomb_friction_V != 0.0) {
+      if (!kExact && e.coulomb_friction_V != 0.0) {
         v_m -= e.coulomb_friction_V * std::tanh(motor_rate / kFrictionBand_rad_s);
       }
       const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
@@ -141,16 +168,25 @@ class RunDynamics {
     }
 
     // Gear-ratio error, then backlash between drive and joint.
-    m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
-    dx[kJointTravel] = 0.0;
-    if (e.backlash > 0.0) m = through_backlash(e.backlash, m, s[kJointTravel], &dx[kJointTravel]);
+    if constexpr (!kExact) {
+      m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
+      dx[kJointTravel] = 0.0;
+      if (e.backlash > 0.0) {
+        m = through_backlash(e.backlash, m, s[kJointTravel], &dx[kJointTravel]);
+      }
+    }
     m.position += d.start;
     return m;
   }
 
-  void derivative(double t, const State& x, const RateSegment* seg, State& dx) const {
+  template <bool kExact>
+  void derivative(double t, const typename Layout<kExact>::State& x, const RateSegment* seg,
+                  typename Layout<kExact>::State& dx) const {
+    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
     AxisMotion m[kAxisCount];
-    for (int a = 0; a < kAxisCount; ++a) m[a] = axis_motion(a, t, seg[a], x, &dx[kAxisStates * a]);
+    for (int a = 0; a < kAxisCount; ++a) {
+      m[a] = axis_motion<kExact>(a, t, seg[a], &x[kPerAxis * a], &dx[kPerAxis * a]);
+    }
     const double cable_m = m[2].position + model_.effects.cable_length_offset_m;
     const JointKinematics q{m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
                             m[1].acc,      cable_m,       m[2].rate, m[2].acc};
@@ -163,7 +199,7 @@ class RunDynamics {
   }
 
   // Keeps the backlash state inside its gap despite the integrator's discrete steps.
-  void constrain(State& x) const {
+  void constrain(typename Layout<false>::State& x) const {
     for (int a = 0; a < kAxisCount; ++a) {
       const AxisEffects& e = drive_[a].effects;
       if (e.backlash <= 0.0) continue;
@@ -175,13 +211,16 @@ class RunDynamics {
     }
   }
 
-  Sample sample(double t, const State& x, const JointCommands& commands) const {
+  template <bool kExact>
+  Sample sample(double t, const typename Layout<kExact>::State& x,
+                const JointCommands& commands) const {
+    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
     Sample out;
     out.t_s = t;
-    State derivative_scratch{};
+    double derivative_scratch[kAxisStates];
     for (int a = 0; a < kAxisCount; ++a) {
-      const AxisMotion m = axis_motion(a, t, delayed_segment(commands, a, t), x,
-                                       &derivative_scratch[kAxisStates * a]);
+      const AxisMotion m = axis_motion<kExact>(a, t, delayed_segment(commands, a, t),
+                                               &x[kPerAxis * a], derivative_scratch);
       out.cmd_rate[a] = commands.axis[a].rate_at(t);
       out.joint[a] = m.position;
       out.joint_rate[a] = m.rate;
@@ -204,8 +243,10 @@ class RunDynamics {
  private:
   const CraneModel& model_;
   AxisDrive drive_[kAxisCount];
+  bool exact_drive_{true};
 };
 
+template <class State>
 bool all_finite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
@@ -225,10 +266,12 @@ std::vector<double> command_knots(const JointCommands& commands, const RunDynami
   return knots;
 }
 
-SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
-                           const StartConfiguration& start, const SimulationOptions& options,
-                           SampleSink& sink) {
-  const RunDynamics dyn(model, start);
+template <bool kExact>
+SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
+                           const JointCommands& commands, const StartConfiguration& start,
+                           const SimulationOptions& options, SampleSink& sink) {
+  using State = typename Layout<kExact>::State;
+  constexpr int kSwingBase = Layout<kExact>::kSwingBase;
   const double sample_dt = 1.0 / options.sample_hz;
   const double h_nominal = sample_dt / std::ceil(sample_dt / options.max_step_s - 1e-9);
   const std::size_t n_samples =
@@ -241,12 +284,14 @@ SimulationStatus integrate(const CraneModel& model, const JointCommands& command
   x[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
   x[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
   // A run starts at rest: a lagged command starts from the conditioned zero command.
-  for (int a = 0; a < kAxisCount; ++a) {
-    const AxisEffects& e = model.effects.axis[a];
-    if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+  if constexpr (!kExact) {
+    for (int a = 0; a < kAxisCount; ++a) {
+      const AxisEffects& e = model.effects.axis[a];
+      if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+    }
   }
 
-  if (!sink.on_sample(dyn.sample(0.0, x, commands))) return SimulationStatus::stopped;
+  if (!sink.on_sample(dyn.sample<kExact>(0.0, x, commands))) return SimulationStatus::stopped;
 
   const std::vector<double> knots = command_knots(commands, dyn, options.duration_s);
   std::size_t next_knot = 0;
@@ -262,13 +307,13 @@ SimulationStatus integrate(const CraneModel& model, const JointCommands& command
     RateSegment seg[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn.delayed_segment(commands, a, t_mid);
     const auto derivative = [&](double ts, const State& xs, State& dxs) {
-      dyn.derivative(ts, xs, seg, dxs);
+      dyn.derivative<kExact>(ts, xs, seg, dxs);
     };
     const int n_steps = std::max(1, static_cast<int>(std::ceil((t_stop - t) / h_nominal - 1e-6)));
     const double h = (t_stop - t) / n_steps;
     for (int i = 0; i < n_steps; ++i) {
       detail::rk4_step(derivative, t + i * h, h, x);
-      dyn.constrain(x);
+      if constexpr (!kExact) dyn.constrain(x);
     }
     t = t_stop;
     if (!all_finite(x)) return SimulationStatus::diverged;
@@ -277,10 +322,18 @@ SimulationStatus integrate(const CraneModel& model, const JointCommands& command
       ++next_knot;
       continue;
     }
-    if (!sink.on_sample(dyn.sample(t, x, commands))) return SimulationStatus::stopped;
+    if (!sink.on_sample(dyn.sample<kExact>(t, x, commands))) return SimulationStatus::stopped;
     ++k;
   }
   return SimulationStatus::completed;
+}
+
+SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
+                           const StartConfiguration& start, const SimulationOptions& options,
+                           SampleSink& sink) {
+  const RunDynamics dyn(model, start);
+  return dyn.exact_drive() ? integrate<true>(dyn, model, commands, start, options, sink)
+                           : integrate<false>(dyn, model, commands, start, options, sink);
 }
 
 }  // namespace
