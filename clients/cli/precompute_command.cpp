@@ -7,6 +7,7 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <unordered_set>
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
@@ -127,10 +128,9 @@ int run_precompute(std::span<const std::string> argv) {
   storage::ManeuverStore store(pool);
   std::vector<Task> todo;
   std::size_t present = 0;
+  std::unordered_set<std::string> seen;  // a grid may spell one request twice
   for (Task& t : tasks) {
-    const bool duplicate = std::any_of(todo.begin(), todo.end(),
-                                       [&](const Task& other) { return other.key == t.key; });
-    if (duplicate) continue;
+    if (!seen.insert(t.key).second) continue;
     if (store.find_maneuver(t.key)) {
       ++present;
     } else {
