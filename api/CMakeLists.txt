@@ -19,4 +19,5 @@ add_library(swingfree_api
 )
 add_library(swingfree::api ALIAS swingfree_api)
 target_include_directories(swingfree_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swingfree_api PUBLIC swingfree::core nlohmann_json::nlohmann_json)
+target_link_libraries(swingfree_api
+  PUBLIC swingfree::sim swingfree::plan swingfree::diagnose nlohmann_json::nlohmann_json)

@@ -5,4 +5,5 @@ add_executable(bench
   optimize_bench.cpp
   diagnose_bench.cpp
 )
-target_link_libraries(bench PRIVATE swingfree::core benchmark::benchmark_main)
+target_link_libraries(bench PRIVATE swingfree::sim swingfree::plan swingfree::diagnose
+  benchmark::benchmark_main)

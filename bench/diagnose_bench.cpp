@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "swingfree/core/bang_coast_bang.hpp"
-#include "swingfree/core/diagnosis.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
+#include "swingfree/sim/bang_coast_bang.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree {
 namespace {

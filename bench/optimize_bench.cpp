@@ -6,7 +6,7 @@
 // kept out of the `Optimize` filter because it takes ~8 s.
 #include <benchmark/benchmark.h>
 
-#include "swingfree/core/optimizer.hpp"
+#include "swingfree/plan/optimizer.hpp"
 
 namespace swingfree {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
-#include "swingfree/core/bang_coast_bang.hpp"
-#include "swingfree/core/simulator.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/bang_coast_bang.hpp"
+#include "swingfree/sim/simulator.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree {
 namespace {

@@ -10,5 +10,5 @@ nominal=${3:-servo}
 runs=${4:-4}
 seed=${5:-1}
 cmake --build "$build" --target diagnosis_confusion > /dev/null
-exec "$build/tests/unit/diagnosis/diagnosis_confusion" --nominal "$nominal" --trials "$trials" \
+exec "$build/tests/unit/diagnose/diagnosis_confusion" --nominal "$nominal" --trials "$trials" \
     --runs "$runs" --seed "$seed"

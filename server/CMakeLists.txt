@@ -28,7 +28,8 @@ add_library(swingfree_server_lib
 add_library(swingfree::server ALIAS swingfree_server_lib)
 target_include_directories(swingfree_server_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swingfree_server_lib
-  PUBLIC swingfree::storage swingfree::api swingfree::core nlohmann_json::nlohmann_json
+  PUBLIC swingfree::storage swingfree::api swingfree::sim swingfree::plan swingfree::diagnose
+         nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(swingfree-server src/main.cpp)

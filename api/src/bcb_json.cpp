@@ -3,7 +3,7 @@
 #include "number_fields.hpp"
 #include "swingfree/api/input_error.hpp"
 #include "swingfree/api/json_reader.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

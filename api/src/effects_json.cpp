@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "number_fields.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api::detail {
 

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/crane_model.hpp"
+#include "swingfree/sim/crane_model.hpp"
 
 namespace swingfree::api::detail {
 

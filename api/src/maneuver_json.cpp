@@ -14,7 +14,7 @@
 #include "swingfree/api/json_reader.hpp"
 #include "swingfree/api/model_json.hpp"
 #include "swingfree/api/start_configuration.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

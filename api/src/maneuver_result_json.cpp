@@ -7,7 +7,7 @@
 #include <string>
 
 #include "swingfree/api/maneuver_json.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

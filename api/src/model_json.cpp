@@ -7,8 +7,8 @@
 #include "number_fields.hpp"
 #include "swingfree/api/input_error.hpp"
 #include "swingfree/api/json_reader.hpp"
-#include "swingfree/core/servo.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/servo.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "csv_table.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::api {
 

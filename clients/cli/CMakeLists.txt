@@ -19,5 +19,6 @@ add_executable(swingfree
 target_include_directories(swingfree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swingfree PRIVATE swingfree::server swingfree::storage swingfree::api swingfree::core
+target_link_libraries(swingfree PRIVATE swingfree::server swingfree::storage swingfree::api
+  swingfree::sim swingfree::plan swingfree::diagnose
   PkgConfig::HTTPLIB)

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "swingfree/api/input_error.hpp"
-#include "swingfree/core/crane_model.hpp"
+#include "swingfree/sim/crane_model.hpp"
 
 namespace swingfree::cli {
 

@@ -14,8 +14,8 @@
 #include "swingfree/api/diagnosis_json.hpp"
 #include "swingfree/api/diagnosis_runs.hpp"
 #include "swingfree/api/model_json.hpp"
-#include "swingfree/core/diagnosis.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::cli {
 

@@ -6,7 +6,7 @@
 
 #include "svg_plot.hpp"
 #include "swingfree/api/diagnosis_json.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::cli {
 

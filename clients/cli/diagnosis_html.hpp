@@ -6,7 +6,7 @@
 #include <ostream>
 #include <vector>
 
-#include "swingfree/core/diagnosis.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
 
 namespace swingfree::cli {
 

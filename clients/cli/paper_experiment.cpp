@@ -1,6 +1,6 @@
 #include "paper_experiment.hpp"
 
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::cli {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <string>
 
-#include "swingfree/core/maneuver.hpp"
+#include "swingfree/plan/maneuver.hpp"
 
 namespace swingfree::cli {
 

@@ -17,10 +17,10 @@
 #include "svg_plot.hpp"
 #include "swingfree/api/input_error.hpp"
 #include "swingfree/api/maneuver_result_json.hpp"
-#include "swingfree/core/optimizer.hpp"
-#include "swingfree/core/payload.hpp"
-#include "swingfree/core/servo.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/plan/optimizer.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::cli {
 

@@ -9,7 +9,7 @@
 #include "swingfree/api/bcb_json.hpp"
 #include "swingfree/api/run_log_csv.hpp"
 #include "swingfree/api/start_configuration.hpp"
-#include "swingfree/core/simulator.hpp"
+#include "swingfree/sim/simulator.hpp"
 
 namespace swingfree::cli {
 

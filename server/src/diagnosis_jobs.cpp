@@ -9,7 +9,7 @@
 #include "swingfree/api/input_error.hpp"
 #include "swingfree/api/json_reader.hpp"
 #include "swingfree/api/model_json.hpp"
-#include "swingfree/core/diagnosis.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
 
 namespace swingfree::server {
 

@@ -2,7 +2,7 @@
 
 #include "swingfree/api/maneuver_json.hpp"
 #include "swingfree/api/maneuver_result_json.hpp"
-#include "swingfree/core/optimizer.hpp"
+#include "swingfree/plan/optimizer.hpp"
 
 namespace swingfree::server {
 

@@ -9,8 +9,8 @@
 #include "swingfree/api/model_json.hpp"
 #include "swingfree/api/run_log_csv.hpp"
 #include "swingfree/api/start_configuration.hpp"
-#include "swingfree/core/simulator.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/simulator.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::server {
 

@@ -8,10 +8,10 @@
 #include "swingfree/api/json_reader.hpp"
 #include "swingfree/api/model_json.hpp"
 #include "swingfree/api/start_configuration.hpp"
-#include "swingfree/core/bang_coast_bang.hpp"
-#include "swingfree/core/payload.hpp"
-#include "swingfree/core/simulator.hpp"
-#include "swingfree/core/units.hpp"
+#include "swingfree/sim/bang_coast_bang.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/simulator.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::server {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "expect_input_error.hpp"
-#include "swingfree/core/bang_coast_bang.hpp"
+#include "swingfree/sim/bang_coast_bang.hpp"
 
 namespace swingfree::api {
 namespace {

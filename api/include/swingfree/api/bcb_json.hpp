@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/bang_coast_bang.hpp"
-#include "swingfree/core/rate_profile.hpp"
+#include "swingfree/sim/bang_coast_bang.hpp"
+#include "swingfree/sim/rate_profile.hpp"
 
 namespace swingfree::api {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/diagnosis.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
 
 namespace swingfree::api {
 

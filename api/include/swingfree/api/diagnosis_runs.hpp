@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "swingfree/api/run_log_csv.hpp"
-#include "swingfree/core/diagnosis.hpp"
+#include "swingfree/diagnose/diagnosis.hpp"
 
 namespace swingfree::api {
 

@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/maneuver.hpp"
+#include "swingfree/plan/maneuver.hpp"
 
 namespace swingfree::api {
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/metrics.hpp"
-#include "swingfree/core/optimizer.hpp"
+#include "swingfree/plan/metrics.hpp"
+#include "swingfree/plan/optimizer.hpp"
 
 namespace swingfree::api {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "swingfree/core/rate_profile.hpp"
-#include "swingfree/core/simulator.hpp"
+#include "swingfree/sim/rate_profile.hpp"
+#include "swingfree/sim/simulator.hpp"
 
 namespace swingfree::api {
 

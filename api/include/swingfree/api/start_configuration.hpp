@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swingfree/core/rate_profile.hpp"
-#include "swingfree/core/simulator.hpp"
+#include "swingfree/sim/rate_profile.hpp"
+#include "swingfree/sim/simulator.hpp"
 
 namespace swingfree::api {
 

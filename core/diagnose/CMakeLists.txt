@@ -1,0 +1,10 @@
+# swingfree::diagnose — measured runs, the stage separation of their errors, the candidate
+# effects, their fits and the diagnosis that ranks them.
+swingfree_core_room(diagnose
+  SOURCES
+    src/diagnosis_run.cpp
+    src/diagnosis_stages.cpp
+    src/diagnosis_effects.cpp
+    src/diagnosis_fit.cpp
+    src/diagnosis.cpp
+  LINKS swingfree::sim)

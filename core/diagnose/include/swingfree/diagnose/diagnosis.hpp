@@ -1,0 +1,112 @@
+// The sim-to-real gap diagnosis (docs/diagnosis.md): where the gap between a nominal model and
+// measured runs lies, which unmodelled effect causes it, and how far it shrinks on runs not used
+// to fit it.
+//
+// Steps: (1) stage analysis of the nominal model (diagnosis_stages.hpp); (2) every candidate of
+// the effect library is fitted on all runs against the stage it acts on (actuator candidates on
+// the joint rates, payload and sensor candidates on the swing replayed from the measured joints)
+// and screened by the share of the gap it removes there; (3) the best screened candidates are
+// re-fitted per fold, ranked by the share they remove on the held-out runs and scored there on
+// the full chain (commands -> swing); (4) forward selection
+// keeps the best candidate while it shrinks the held-out error significantly, and repeats from
+// the model that includes it while a gap above the noise remains, up to max_effects.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "swingfree/diagnose/diagnosis_effects.hpp"
+#include "swingfree/diagnose/diagnosis_run.hpp"
+#include "swingfree/diagnose/diagnosis_stages.hpp"
+#include "swingfree/sim/crane_model.hpp"
+#include "swingfree/sim/units.hpp"
+
+namespace swingfree {
+
+// How the runs are split for scoring, how many effects may be kept, and the fit budgets.
+struct DiagnosisOptions {
+  // Indices of the runs held out for scoring; empty: leave-one-run-out over every run.
+  std::vector<std::size_t> holdout{};
+  int max_effects{3};            // forward selection stops after this many effects
+  int screened_per_round{3};     // candidates per round that get held-out scoring
+  int fit_evaluations{25};   // NLopt evaluations of a first fit on all runs (after its start grid)
+  // Evaluations of a warm-started re-fit: per fold from the all-runs fit, and in later rounds
+  // from the first round's fit.
+  int fold_evaluations{12};
+  // An effect is kept only when it shrinks the held-out RMS by at least this much (%) and the gap
+  // above the sensor noise by at least min_excess_shrink_pct.
+  double min_shrink_pct{10.0};
+  double min_excess_shrink_pct{25.0};
+  // There is no significant gap when the held-out RMS above the noise, sqrt(rms² − noise²), is
+  // below this factor times the noise or below min_gap_rad. The floor keeps differences of
+  // integration (another simulator of the same model) from being named as an effect.
+  double min_gap_noise_factor{1.0};
+  double min_gap_rad{deg_to_rad(0.03)};
+};
+
+// A candidate scored in one round of forward selection.
+struct CandidateScore {
+  EffectCandidate candidate{};
+  std::vector<double> values;  // fitted on every run, SI, one per candidate.params
+  // Per parameter: false where the runs do not pin it down (the loss is flat around the fit).
+  std::vector<bool> identified;
+  double insample_rms_rad{0.0};  // full-chain swing RMS with the fit, on every run
+  // Share (%) of the round's gap the candidate removes in its own stage (its group's share of the
+  // localization times the part of the stage error it explains): in sample, the screening key,
+  // and held out, the ranking key.
+  double insample_gap_removed_pct{0.0};
+  double heldout_gap_removed_pct{0.0};
+  double heldout_rms_before_rad{0.0};  // held-out full-chain swing RMS of the round's base model
+  double heldout_rms_after_rad{0.0};   // ... with this candidate added (fitted without the run)
+  double shrink_pct{0.0};              // 100 (1 - after / before)
+  // Share of held-out runs on which this candidate predicts best among the round's scored ones.
+  double confidence{0.0};
+  // What selecting the candidate adds to the model: the candidate fitted jointly with the effects
+  // selected earlier in its stage group (the same axis' actuator, or payload + sensor), which are
+  // re-fitted with it; params of the earlier effects first. Just the candidate when there are none.
+  EffectCandidate group{};
+  std::vector<double> group_values;
+  bool heldout_scored{false};  // false: screened out before held-out scoring
+  bool significant{false};     // passes the options' significance thresholds
+  std::string fit_status;      // NLopt's stopping reason of the all-runs fit
+};
+
+// Everything diagnose finds; api/diagnosis_json.hpp puts it on the wire.
+struct DiagnosisReport {
+  StageAnalysis nominal{};      // stage analysis of the nominal model on every run
+  StageAnalysis calibrated{};   // ... of the calibrated model (the remainder and where it lies)
+  std::vector<CandidateScore> candidates;  // first round, best first
+  std::vector<CandidateScore> selected;    // kept by forward selection, in order
+  CraneModel calibrated_model{};           // nominal + the selected effects (all-runs fits)
+  std::vector<std::size_t> heldout_runs;   // indices of the runs that were scored held out
+  bool leave_one_out{true};
+  double noise_rms_rad{0.0};               // estimated swing sensor noise
+  double heldout_rms_before_rad{0.0};      // headline: nominal model, held-out full chain
+  double heldout_rms_after_rad{0.0};       // headline: with the selected effects
+  double heldout_shrink_pct{0.0};
+  // Share (%) of the gap above the noise that the selected effects leave unexplained.
+  double unexplained_pct{0.0};
+  bool significant_gap{false};
+};
+
+// Called with a short description of the step and the fraction done; return false to cancel
+// (diagnose then throws DiagnosisCancelled).
+using DiagnosisProgress = std::function<bool(const std::string& step, double fraction)>;
+
+// Thrown by diagnose when the progress callback asks it to stop.
+struct DiagnosisCancelled {};
+
+// Every problem with the runs and options (validate_runs, plus holdout indices out of range or
+// leaving no training run); empty when diagnose may run.
+std::vector<RequestIssue> validate_diagnosis(const std::vector<MeasuredRun>& runs,
+                                             const DiagnosisOptions& options);
+
+// Diagnoses the runs against the nominal model. The input must pass validate_diagnosis
+// (std::invalid_argument otherwise). Deterministic: same input, same report.
+DiagnosisReport diagnose(const CraneModel& nominal, const std::vector<MeasuredRun>& runs,
+                         const DiagnosisOptions& options = {},
+                         const DiagnosisProgress& progress = {});
+
+}  // namespace swingfree

@@ -1,0 +1,195 @@
+#include "diagnosis_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swingfree/sim/nlopt_local.hpp"
+
+namespace swingfree::detail {
+
+namespace {
+
+// Intervals of the fine scan of a limit parameter over its box.
+constexpr int kLimitScanSteps = 40;
+
+std::vector<double> to_values(const EffectCandidate& c, const double* x) {
+  std::vector<double> v(c.params.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    v[i] = c.params[i].lo + x[i] * (c.params[i].hi - c.params[i].lo);
+  }
+  return v;
+}
+
+std::vector<double> to_box(const EffectCandidate& c, const std::vector<double>& values) {
+  std::vector<double> x(values.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double span = c.params[i].hi - c.params[i].lo;
+    x[i] = span > 0.0 ? std::clamp((values[i] - c.params[i].lo) / span, 0.0, 1.0) : 0.0;
+  }
+  return x;
+}
+
+// Deterministic starts: five levels for one parameter, three per parameter for more (limits
+// get a finer scan after the grid).
+std::vector<std::vector<double>> start_grid(std::size_t n) {
+  std::vector<std::vector<double>> out;
+  const std::vector<double> levels = n == 1 ? std::vector<double>{0.05, 0.275, 0.5, 0.725, 0.95}
+                                            : std::vector<double>{0.2, 0.5, 0.8};
+  std::vector<std::size_t> idx(n, 0);
+  while (true) {
+    std::vector<double> p(n);
+    for (std::size_t i = 0; i < n; ++i) p[i] = levels[idx[i]];
+    out.push_back(p);
+    std::size_t i = 0;
+    while (i < n && ++idx[i] == levels.size()) idx[i++] = 0;
+    if (i == n) break;
+  }
+  return out;
+}
+
+bool inside(const EffectCandidate& c, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!(values[i] >= c.params[i].lo && values[i] <= c.params[i].hi)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+DiagnosisData make_diagnosis_data(const std::vector<MeasuredRun>& runs) {
+  DiagnosisData d;
+  d.runs = &runs;
+  d.motion.reserve(runs.size());
+  for (const MeasuredRun& r : runs) d.motion.push_back(smoothed_motion(r));
+  return d;
+}
+
+double stage_loss(const DiagnosisData& data, const CraneModel& model, const EffectCandidate& c,
+                  const std::vector<std::size_t>& use) {
+  double sse = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i : use) {
+    const MeasuredRun& run = (*data.runs)[i];
+    if (c.axis) {
+      const int a = static_cast<int>(*c.axis);
+      const RunSignals s = simulate_signals(model, run);
+      if (!s.completed) return HUGE_VAL;
+      const SmoothedSignal rate = smooth_joint(s.joint[a], run.sample_hz);
+      for (std::size_t k = 0; k < run.size(); ++k) {
+        const double d = rate.rate[k] - data.motion[i].rate[a][k];
+        sse += d * d;
+      }
+      n += run.size();
+    } else {
+      const RunSignals s = replay_signals(model, data.motion[i].path);
+      if (!s.completed) return HUGE_VAL;
+      for (std::size_t k = 0; k < run.size(); ++k) {
+        const double d1 = s.swing_tangential_rad[k] - run.swing_tangential_rad[k];
+        const double d2 = s.swing_radial_rad[k] - run.swing_radial_rad[k];
+        sse += d1 * d1 + d2 * d2;
+      }
+      n += 2 * run.size();
+    }
+  }
+  return n == 0 ? 0.0 : sse / n;
+}
+
+EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const EffectCandidate& c,
+                     const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
+                     int evaluations) {
+  CraneModel trial = base;
+  auto cost = [&](const double* x) {
+    const std::vector<double> v = to_values(c, x);
+    apply_effect(c, v, trial);
+    const double f = stage_loss(data, trial, c, use);
+    return std::isfinite(f) ? f : HUGE_VAL;
+  };
+
+  // Starting point of the local polish: the warm start, or the best point of the grid.
+  std::vector<double> x0;
+  double step = 0.05;
+  if (warm_start != nullptr) {
+    x0 = to_box(c, *warm_start);
+  } else {
+    // Grid starts, plus the base model's own values (a re-fitted servo parameter's nominal).
+    std::vector<std::vector<double>> starts = start_grid(c.params.size());
+    const std::vector<double> own = effect_values(c, base);
+    if (inside(c, own)) starts.push_back(to_box(c, own));
+    double best_cost = HUGE_VAL;
+    for (const auto& p : starts) {
+      const double f = cost(p.data());
+      if (f < best_cost) {
+        best_cost = f;
+        x0 = p;
+      }
+    }
+    // Limits: a fine scan of each from the best grid point finds the kink next to the flat.
+    for (std::size_t i = 0; i < c.params.size(); ++i) {
+      if (!c.params[i].limit) continue;
+      std::vector<double> x = x0;
+      for (int k = 0; k <= kLimitScanSteps; ++k) {
+        x[i] = static_cast<double>(k) / kLimitScanSteps;
+        const double f = cost(x.data());
+        if (f < best_cost) {
+          best_cost = f;
+          x0 = x;
+        }
+      }
+    }
+    step = 0.1;
+  }
+
+  LocalSearch search;
+  search.algorithm = NLOPT_LN_BOBYQA;
+  search.max_evaluations = evaluations;
+  search.initial_step = step;
+  search.xtol_rel = 1e-4;
+  search.ftol_rel = 1e-6;
+  const LocalOutcome outcome = minimize_in_unit_box(search, x0, cost, [] { return false; });
+
+  EffectFit fit;
+  fit.values = to_values(c, outcome.x.data());
+  fit.loss = outcome.cost;
+  fit.status = nlopt_status_text(outcome.status);
+  return fit;
+}
+
+std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel& base,
+                                    const EffectCandidate& c, const std::vector<std::size_t>& use,
+                                    const EffectFit& fit) {
+  constexpr double kProbe = 0.05;        // of the parameter's range
+  constexpr double kMinIncrease = 0.01;  // of the fit's loss
+  std::vector<bool> out(c.params.size(), true);
+  CraneModel trial = base;
+  for (std::size_t i = 0; i < c.params.size(); ++i) {
+    const double span = c.params[i].hi - c.params[i].lo;
+    bool flat = true;
+    for (double dir : {-1.0, 1.0}) {
+      std::vector<double> v = fit.values;
+      v[i] = std::clamp(v[i] + dir * kProbe * span, c.params[i].lo, c.params[i].hi);
+      if (v[i] == fit.values[i]) continue;
+      apply_effect(c, v, trial);
+      flat = flat && stage_loss(data, trial, c, use) - fit.loss < kMinIncrease * fit.loss;
+    }
+    out[i] = !flat;
+  }
+  return out;
+}
+
+SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run) {
+  SwingError e;
+  e.count = 2 * run.size();
+  const RunSignals s = simulate_signals(model, run);
+  if (!s.completed) {
+    e.sse = HUGE_VAL;
+    return e;
+  }
+  for (std::size_t k = 0; k < run.size(); ++k) {
+    const double d1 = s.swing_tangential_rad[k] - run.swing_tangential_rad[k];
+    const double d2 = s.swing_radial_rad[k] - run.swing_radial_rad[k];
+    e.sse += d1 * d1 + d2 * d2;
+  }
+  return e;
+}
+
+}  // namespace swingfree::detail

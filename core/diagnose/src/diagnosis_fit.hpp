@@ -1,0 +1,57 @@
+// Fitting one effect candidate's parameters (bounded NLopt over the unit box) against the stage
+// it acts on, and the full-chain swing error that scores a model on a run.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "swingfree/diagnose/diagnosis_effects.hpp"
+#include "swingfree/diagnose/diagnosis_run.hpp"
+
+namespace swingfree::detail {
+
+// The runs and what is derived from them once.
+struct DiagnosisData {
+  const std::vector<MeasuredRun>* runs{nullptr};
+  std::vector<MeasuredMotion> motion;  // smoothed measured joints, per run
+};
+
+DiagnosisData make_diagnosis_data(const std::vector<MeasuredRun>& runs);
+
+// Mean squared error of a model on the stage a candidate acts on, over the runs `use`: the
+// candidate axis' joint rate (actuator; simulated and measured joints smoothed alike, so that an
+// error stays where it arises instead of accumulating in the position), or both swing channels
+// replayed from the measured joints (payload, sensor). HUGE_VAL when the model diverges.
+double stage_loss(const DiagnosisData& data, const CraneModel& model, const EffectCandidate& c,
+                  const std::vector<std::size_t>& use);
+
+struct EffectFit {
+  std::vector<double> values;  // SI, one per param
+  double loss{0.0};
+  std::string status;  // NLopt's stopping reason
+};
+
+// Fits the candidate on top of `base` over the runs `use`. Without a warm start: a start grid in
+// the parameter box (plus the base model's own values where inside), then a local polish of the
+// best point; with one: a short polish from it.
+EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const EffectCandidate& c,
+                     const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
+                     int evaluations);
+
+// Per parameter of a fit: whether the runs pin it down. A parameter is unidentified when moving
+// it by 5 % of its range either way changes the loss by less than 1 % (e.g. a speed limit the
+// runs never reach in that direction).
+std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel& base,
+                                    const EffectCandidate& c, const std::vector<std::size_t>& use,
+                                    const EffectFit& fit);
+
+// Squared full-chain swing error of a model on a run, summed over both channels, and the number
+// of terms (2 per sample). A diverged run counts as an infinite error.
+struct SwingError {
+  double sse{0.0};
+  std::size_t count{0};
+};
+SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run);
+
+}  // namespace swingfree::detail

@@ -1,0 +1,212 @@
+#include "swingfree/diagnose/diagnosis_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swingfree/sim/units.hpp"
+
+namespace swingfree {
+
+namespace {
+
+// Writes each sample of a run into preallocated signals; stops after the last grid sample.
+class SignalSink final : public SampleSink {
+ public:
+  SignalSink(RunSignals& out, std::size_t n, bool joints) : out_(out), n_(n), joints_(joints) {
+    if (joints_) {
+      for (int a = 0; a < kAxisCount; ++a) {
+        out_.joint[a].resize(n);
+        out_.joint_rate[a].resize(n);
+      }
+    }
+    out_.swing_tangential_rad.resize(n);
+    out_.swing_radial_rad.resize(n);
+  }
+  bool on_sample(const Sample& s) override {
+    if (k_ >= n_) return false;
+    if (joints_) {
+      for (int a = 0; a < kAxisCount; ++a) {
+        out_.joint[a][k_] = s.joint[a];
+        out_.joint_rate[a][k_] = s.joint_rate[a];
+      }
+    }
+    out_.swing_tangential_rad[k_] = s.swing_tangential_rad;
+    out_.swing_radial_rad[k_] = s.swing_radial_rad;
+    ++k_;
+    return k_ < n_;
+  }
+  std::size_t count() const { return k_; }
+
+ private:
+  RunSignals& out_;
+  std::size_t n_;
+  bool joints_;
+  std::size_t k_{0};
+};
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+// Half-width of the joint smoothing window: 0.1 s, at least 2 samples.
+int joint_half_width(double sample_hz) {
+  return std::max(2, static_cast<int>(std::lround(0.1 * sample_hz)));
+}
+
+// Half-width of the noise-estimation window: 0.05 s, at least 2 samples. Short, so the swing
+// itself (a ~0.5 Hz pendulum) is almost exactly quadratic over it.
+int noise_half_width(double sample_hz) {
+  return std::max(2, static_cast<int>(std::lround(0.05 * sample_hz)));
+}
+
+}  // namespace
+
+double MeasuredRun::duration_s() const {
+  return size() < 2 ? 0.0 : static_cast<double>(size() - 1) / sample_hz;
+}
+
+std::vector<RequestIssue> validate_runs(const std::vector<MeasuredRun>& runs) {
+  std::vector<RequestIssue> out;
+  if (runs.size() < 2) {
+    out.push_back({"runs", "held-out scoring needs at least two runs, got " +
+                               std::to_string(runs.size())});
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const MeasuredRun& r = runs[i];
+    const std::string field = "runs[" + std::to_string(i) + "]";
+    const std::string who = "run '" + r.name + "' ";
+    if (!(r.sample_hz > 0.0) || !std::isfinite(r.sample_hz)) {
+      out.push_back({field, who + "needs a positive sample rate"});
+    }
+    const std::size_t n = r.size();
+    if (n < 3) out.push_back({field, who + "has fewer than 3 samples"});
+    bool equal = r.swing_radial_rad.size() == n;
+    for (const auto& j : r.joint) equal = equal && j.size() == n;
+    if (!equal) {
+      out.push_back({field, who + "has signals of unequal length"});
+      continue;
+    }
+    bool finite = all_finite(r.swing_tangential_rad) && all_finite(r.swing_radial_rad);
+    for (const auto& j : r.joint) finite = finite && all_finite(j);
+    if (!finite) out.push_back({field, who + "has non-finite samples"});
+    bool commanded = false;
+    for (const RateProfile& p : r.commands.axis) {
+      for (double v : p.knot_rates()) commanded = commanded || v != 0.0;
+    }
+    if (!commanded) {
+      out.push_back({field, who + "has no command (every commanded rate is zero): it shows "
+                                  "nothing about the actuators"});
+    }
+  }
+  return out;
+}
+
+RunSignals simulate_signals(const CraneModel& model, const MeasuredRun& run) {
+  RunSignals out;
+  SimulationOptions options;
+  options.sample_hz = run.sample_hz;
+  options.duration_s = run.duration_s();
+  options.max_step_s = stable_step_s(model);
+  SignalSink sink(out, run.size(), true);
+  const SimulationStatus status = simulate(model, run.commands, run.start, options, sink);
+  out.completed = status != SimulationStatus::diverged && sink.count() == run.size();
+  return out;
+}
+
+RunSignals replay_signals(const CraneModel& model, const JointPath& path) {
+  RunSignals out;
+  const std::size_t n = path.position[0].size();
+  SignalSink sink(out, n, false);
+  const SimulationStatus status = replay_payload(model, path, sink);
+  out.completed = status != SimulationStatus::diverged && sink.count() == n;
+  return out;
+}
+
+SmoothedSignal smooth_local_quadratic(const std::vector<double>& y, double sample_hz,
+                                      int half_width) {
+  const int n = static_cast<int>(y.size());
+  SmoothedSignal out;
+  out.value.assign(y.begin(), y.end());
+  out.rate.assign(y.size(), 0.0);
+  for (int k = 0; k < n; ++k) {
+    // Least squares of y ~ c0 + c1 s + c2 s^2, s = j - k (samples), over the window.
+    const int lo = std::max(0, k - half_width), hi = std::min(n - 1, k + half_width);
+    if (hi - lo < 2) continue;
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, b0 = 0, b1 = 0, b2 = 0;
+    for (int j = lo; j <= hi; ++j) {
+      const double s = j - k, s_2 = s * s;
+      s0 += 1;
+      s1 += s;
+      s2 += s_2;
+      s3 += s_2 * s;
+      s4 += s_2 * s_2;
+      b0 += y[j];
+      b1 += s * y[j];
+      b2 += s_2 * y[j];
+    }
+    // Cramer's rule on the 3x3 normal equations.
+    const double det = s0 * (s2 * s4 - s3 * s3) - s1 * (s1 * s4 - s3 * s2) + s2 * (s1 * s3 - s2 * s2);
+    if (det == 0.0) continue;
+    const double c0 = (b0 * (s2 * s4 - s3 * s3) - s1 * (b1 * s4 - s3 * b2) + s2 * (b1 * s3 - s2 * b2)) / det;
+    const double c1 = (s0 * (b1 * s4 - b2 * s3) - b0 * (s1 * s4 - s3 * s2) + s2 * (s1 * b2 - b1 * s2)) / det;
+    out.value[k] = c0;
+    out.rate[k] = c1 * sample_hz;
+  }
+  return out;
+}
+
+SmoothedSignal smooth_joint(const std::vector<double>& y, double sample_hz) {
+  return smooth_local_quadratic(y, sample_hz, joint_half_width(sample_hz));
+}
+
+MeasuredMotion smoothed_motion(const MeasuredRun& run) {
+  MeasuredMotion m;
+  m.path.sample_hz = run.sample_hz;
+  for (int a = 0; a < kAxisCount; ++a) {
+    SmoothedSignal s = smooth_joint(run.joint[a], run.sample_hz);
+    m.path.position[a] = std::move(s.value);
+    m.rate[a] = std::move(s.rate);
+  }
+  return m;
+}
+
+JointPath signal_path(const RunSignals& signals, double sample_hz) {
+  JointPath p;
+  p.sample_hz = sample_hz;
+  p.position = signals.joint;
+  return p;
+}
+
+double swing_noise_rms_rad(const MeasuredRun& run) {
+  const int h = noise_half_width(run.sample_hz);
+  // Share of the noise variance a local quadratic fit over 2h+1 samples keeps at its centre.
+  const double hd = h;
+  const double centre_weight =
+      3.0 * (3.0 * hd * hd + 3.0 * hd - 1.0) / ((2.0 * hd - 1.0) * (2.0 * hd + 1.0) * (2.0 * hd + 3.0));
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const std::vector<double>* y : {&run.swing_tangential_rad, &run.swing_radial_rad}) {
+    const SmoothedSignal s = smooth_local_quadratic(*y, run.sample_hz, h);
+    for (std::size_t k = h; k + h < y->size(); ++k) {
+      const double r = (*y)[k] - s.value[k];
+      sum += r * r;
+      ++count;
+    }
+  }
+  return count == 0 ? 0.0 : std::sqrt(sum / count / (1.0 - centre_weight));
+}
+
+double stable_step_s(const CraneModel& model) {
+  constexpr double kDefaultStep_s = 0.0025;
+  if (model.actuators.model != ActuatorModel::servo) return kDefaultStep_s;
+  double step = kDefaultStep_s;
+  for (const ServoParams& p : model.actuators.servo) {
+    // The fast pole of tau s^2 + (1 + Km Kp) s + Km KI is about -(1 + Km Kp) / tau; keep h|pole|
+    // below 2.5 (RK4's real-axis limit is 2.78).
+    const double pole = (1.0 + p.km_rad_per_V_s * p.kp_V_s_per_rad) / p.tau_s;
+    if (pole > 0.0) step = std::min(step, 2.5 / pole);
+  }
+  return step;
+}
+
+}  // namespace swingfree

@@ -1,0 +1,10 @@
+# swingfree::plan — maneuver requests and plans, their encoding as optimizer coordinates, the
+# metrics of a simulated plan, and the optimizer.
+swingfree_core_room(plan
+  SOURCES
+    src/maneuver.cpp
+    src/metrics.cpp
+    src/plan_evaluation.cpp
+    src/plan_encoding.cpp
+    src/optimizer.cpp
+  LINKS swingfree::sim)

@@ -1,0 +1,175 @@
+#include "swingfree/plan/maneuver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
+
+namespace swingfree {
+
+double ManeuverPlan::duration_s() const {
+  double end = 0.0;
+  for (const AxisManeuver& a : axis) {
+    if (a.active) end = std::max(end, a.profile.tf_s);
+  }
+  return end;
+}
+
+JointCommands ManeuverPlan::commands() const {
+  JointCommands c;
+  for (int a = 0; a < kAxisCount; ++a) {
+    if (axis[a].active) c.axis[a] = axis[a].profile.to_rate_profile();
+  }
+  return c;
+}
+
+double joint_value(const StartConfiguration& c, Axis a) {
+  switch (a) {
+    case Axis::slew: return c.slew_rad;
+    case Axis::luff: return c.luff_rad;
+    case Axis::hoist: return c.cable_m;
+  }
+  return 0.0;
+}
+
+bool axis_moves(const ManeuverRequest& r, Axis a) {
+  return joint_value(r.end, a) != joint_value(r.start, a);
+}
+
+namespace {
+
+// Saturated joint speed of an axis in the direction of `distance`, in joint units per s (the
+// hoist's drum speed times the drum radius).
+double saturated_speed(const CraneModel& m, Axis a, double distance) {
+  const double drum = servo_saturated_joint_speed(m.actuators.of(a), distance > 0.0);
+  const double per_drum_rad = a == Axis::hoist ? m.geometry.drum_radius_m : 1.0;
+  return std::abs(drum) * per_drum_rad;
+}
+
+constexpr Axis kAxes[kAxisCount] = {Axis::slew, Axis::luff, Axis::hoist};
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+void check_configuration(const StartConfiguration& c, const std::string& name,
+                         std::vector<RequestIssue>& out) {
+  const char* axis_fields[kAxisCount] = {".slew", ".luff", ".hoist"};
+  for (Axis a : kAxes) {
+    if (!std::isfinite(joint_value(c, a))) {
+      out.push_back({name + axis_fields[static_cast<int>(a)], "must be a finite number"});
+    }
+  }
+  if (std::isfinite(c.luff_rad) && !(c.luff_rad > 0.0 && c.luff_rad < deg_to_rad(90.0))) {
+    out.push_back({name + ".luff", format("must lie strictly between 0 and 90 deg, got %g deg",
+                                          rad_to_deg(c.luff_rad))});
+  }
+  if (std::isfinite(c.cable_m) && !(c.cable_m > 0.0)) {
+    out.push_back({name + ".hoist", format("cable length must be positive, got %g m", c.cable_m)});
+  }
+}
+
+}  // namespace
+
+double speed_limit(const ManeuverRequest& r, Axis a, double distance) {
+  const bool ideal = r.model.actuators.model == ActuatorModel::ideal;
+  if (ideal && r.saturation == Saturation::allowed) return std::numeric_limits<double>::infinity();
+  const double fraction = r.saturation == Saturation::avoid ? kLinearRangeFraction : 1.0;
+  return fraction * saturated_speed(r.model, a, distance);
+}
+
+double kinematic_lower_bound_s(const ManeuverRequest& r) {
+  double bound = 0.0;
+  for (Axis a : kAxes) {
+    const double d = joint_value(r.end, a) - joint_value(r.start, a);
+    if (d != 0.0) bound = std::max(bound, std::abs(d) / speed_limit(r, a, d));
+  }
+  return bound;
+}
+
+double swing_free_reference_bound_s(const ManeuverRequest& r) {
+  double travel = 0.0;
+  for (Axis a : kAxes) {
+    const double d = joint_value(r.end, a) - joint_value(r.start, a);
+    if (d != 0.0) travel = std::max(travel, std::abs(d) / saturated_speed(r.model, a, d));
+  }
+  const double cable = std::max(r.start.cable_m, r.end.cable_m);
+  return travel + 0.5 * pendulum_period_s(r.model.geometry, cable);
+}
+
+std::vector<RequestIssue> validate(const ManeuverRequest& r) {
+  std::vector<RequestIssue> out;
+  check_configuration(r.start, "start", out);
+  check_configuration(r.end, "end", out);
+  const bool configurations_ok = out.empty();
+  if (configurations_ok && !axis_moves(r, Axis::slew) && !axis_moves(r, Axis::luff) &&
+      !axis_moves(r, Axis::hoist)) {
+    out.push_back({"end", "equals start: there is nothing to move"});
+  }
+
+  // The servos must be able to move every axis the request moves.
+  const char* actuator_fields[kAxisCount] = {"model.actuators.slew", "model.actuators.luff",
+                                             "model.actuators.hoist"};
+  bool speeds_ok = true;
+  if (configurations_ok) {
+    for (Axis a : kAxes) {
+      const double d = joint_value(r.end, a) - joint_value(r.start, a);
+      const double v = speed_limit(r, a, d);
+      if (d != 0.0 && !(v > 0.0)) {
+        speeds_ok = false;
+        out.push_back({actuator_fields[static_cast<int>(a)],
+                       "the servo cannot move this axis in the requested direction "
+                       "(its saturated speed is not positive)"});
+      }
+    }
+  }
+
+  if (!std::isfinite(r.max_duration_s) || !(r.max_duration_s > 0.0)) {
+    out.push_back({"options.max_duration", format("must be a positive number of seconds, got %g",
+                                                  r.max_duration_s)});
+  } else if (configurations_ok && speeds_ok) {
+    const double bound = kinematic_lower_bound_s(r);
+    if (r.max_duration_s < bound) {
+      out.push_back({"options.max_duration",
+                     format("%.3f s is below %.3f s, the time the slowest axis needs at its "
+                            "speed limit: no maneuver exists",
+                            r.max_duration_s, bound)});
+    }
+  }
+  if (!std::isfinite(r.residual_tolerance_pct) || !(r.residual_tolerance_pct > 0.0)) {
+    out.push_back({"options.residual_tolerance_pct",
+                   format("must be a positive percentage, got %g", r.residual_tolerance_pct)});
+  }
+  if (!std::isfinite(r.position_tolerance_rad) || !(r.position_tolerance_rad > 0.0)) {
+    out.push_back({"options.position_tolerance",
+                   format("must be a positive angle, got %g deg",
+                          rad_to_deg(r.position_tolerance_rad))});
+  }
+  if (!std::isfinite(r.cable_tolerance_m) || !(r.cable_tolerance_m > 0.0)) {
+    out.push_back({"options.cable_tolerance",
+                   format("must be a positive length, got %g m", r.cable_tolerance_m)});
+  }
+  if (r.robust_cable_m) {
+    const CableInterval& c = *r.robust_cable_m;
+    const double hoist = r.end.cable_m - r.start.cable_m;
+    if (!std::isfinite(c.lo_m) || !std::isfinite(c.hi_m) || !(c.lo_m > 0.0) ||
+        !(c.hi_m > c.lo_m)) {
+      out.push_back({"options.robust_cable_length",
+                     format("must be [lo, hi] with 0 < lo < hi, got [%g, %g] m", c.lo_m, c.hi_m)});
+    } else if (!(c.lo_m + hoist > 0.0)) {
+      out.push_back({"options.robust_cable_length",
+                     format("lo = %g m hoisted by %g m leaves no cable", c.lo_m, hoist)});
+    }
+  }
+  if (!std::isfinite(r.sample_hz) || !(r.sample_hz > 0.0) || r.sample_hz > 10000.0) {
+    out.push_back({"options.sample_hz", format("must lie in (0, 10000] Hz, got %g", r.sample_hz)});
+  }
+  return out;
+}
+
+}  // namespace swingfree

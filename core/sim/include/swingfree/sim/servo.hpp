@@ -1,0 +1,46 @@
+// The joint servo of the seed paper (eqs 4-10), as pure functions of its state. Everything is on
+// the motor shaft: angles and speeds of the motor, in rad and rad/s.
+#pragma once
+
+#include "swingfree/sim/crane_model.hpp"
+
+namespace swingfree {
+
+// Eq 9: amplifier input saturation.
+inline double servo_saturate(const ServoParams& p, double v_in_V) {
+  return v_in_V >= p.v_max_V ? p.v_max_V : (v_in_V <= p.v_min_V ? p.v_min_V : v_in_V);
+}
+
+// Eq 10: motor dead-zone.
+inline double servo_deadzone(const ServoParams& p, double v_c_V) {
+  if (v_c_V > p.v_deadzone_V) return v_c_V - p.v_deadzone_V;
+  if (v_c_V < -p.v_deadzone_V) return v_c_V + p.v_deadzone_V;
+  return 0.0;
+}
+
+// Motor voltage V_m from eqs 4-7 given the commanded motor speed and the position error
+// (commanded minus measured motor angle).
+inline double servo_motor_voltage(const ServoParams& p, double cmd_rate_rad_s,
+                                  double motor_rate_rad_s, double position_error_rad) {
+  const double v_in = (p.kp_V_s_per_rad + p.kf_V_s_per_rad) * cmd_rate_rad_s -
+                      p.kp_V_s_per_rad * motor_rate_rad_s + p.ki_V_per_rad * position_error_rad;
+  return servo_deadzone(p, servo_saturate(p, v_in) + p.v_bias_V);
+}
+
+// Eq 8 solved for the motor acceleration.
+inline double servo_motor_acceleration(const ServoParams& p, double motor_voltage_V,
+                                       double motor_rate_rad_s) {
+  return (p.km_rad_per_V_s * motor_voltage_V - motor_rate_rad_s) / p.tau_s;
+}
+
+// The position error (command minus motor angle) the integral path holds when the servo is at
+// rest with zero command. Of all rest states, the one with the smallest |error|: with a
+// dead-zone wider than the bias this is zero. Returns false where no rest state exists (the bias
+// cannot be held within the saturation limits, or ki = 0 with a bias beyond the dead-zone).
+bool servo_rest_position_error(const ServoParams& p, double* error_rad);
+
+// Steady joint speed with the amplifier saturated, Km*(Vmax + Vb - Vdz)/N (positive direction)
+// or Km*(Vmin + Vb + Vdz)/N (negative direction); in joint rad/s.
+double servo_saturated_joint_speed(const ServoParams& p, bool positive_direction);
+
+}  // namespace swingfree

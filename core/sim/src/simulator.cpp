@@ -1,0 +1,381 @@
+#include "swingfree/sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rk4.hpp"
+#include "sensor_stage.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
+
+namespace swingfree {
+
+namespace {
+
+// State layout: per axis kAxisStates values (kExactAxisStates without drive-chain effects), then
+// the swing (tangential, radial and their rates).
+enum AxisState {
+  kMotorAngle = 0,  // servo: motor angle relative to its start (rad)
+  kMotorRate,       // servo: motor rate (rad/s)
+  kCommandDone,     // integral of the conditioned command (joint units): the commanded travel
+  kLaggedRate,      // lagged conditioned command (only with a lag)
+  kJointTravel,     // joint travel after scale and backlash (only with backlash)
+  kAxisStates
+};
+constexpr int kExactAxisStates = kLaggedRate;
+
+// The state of a run. kExact: no axis has a drive-chain effect (the common case and the
+// optimizer's inner loop), so the chain's states are left out and its steps skipped; what remains
+// is computed by the same arithmetic in both layouts, so both give the same bits.
+template <bool kExact>
+struct Layout {
+  static constexpr int kPerAxis = kExact ? kExactAxisStates : kAxisStates;
+  static constexpr int kSwingBase = kPerAxis * kAxisCount;
+  using State = std::array<double, kSwingBase + 4>;
+};
+
+// Coulomb friction switches sign smoothly across this band of motor speed, so that the ODE stays
+// smooth enough for the fixed step (its stiffness is Km * F / (tau * band)).
+constexpr double kFrictionBand_rad_s = 2.0;
+
+// What one axis needs during a run, resolved once at its start.
+struct AxisDrive {
+  bool servo{false};
+  ServoParams params{};
+  AxisEffects effects{};
+  double joint_per_motor{1.0};  // joint units per motor rad: 1/N (slew, luff), r/N (hoist)
+  double start{0.0};            // joint position at t = 0 (rad or m)
+  double rest_error_rad{0.0};   // command minus motor angle held at rest
+};
+
+struct AxisMotion {
+  double position, rate, acc;
+};
+
+// The conditioned command (delay is applied by the caller's segment): dead-band, bias, limit.
+struct Conditioned {
+  double rate, slope;
+};
+Conditioned condition(const AxisEffects& e, double rate, double slope) {
+  Conditioned c{rate, slope};
+  if (e.deadband > 0.0) {
+    if (std::abs(rate) <= e.deadband) {
+      c = {0.0, 0.0};
+    } else {
+      c.rate = rate > 0.0 ? rate - e.deadband : rate + e.deadband;
+    }
+  }
+  c.rate += e.rate_bias;
+  if (c.rate > e.rate_max) c = {e.rate_max, 0.0};
+  if (c.rate < e.rate_min) c = {e.rate_min, 0.0};
+  return c;
+}
+
+// The joint behind a backlash of width `gap` driven by `drive` (travel, rate, acceleration), with
+// the joint's travel `joint`; fills the joint travel's derivative. The joint is pushed once the
+// drive has crossed the gap; contact is taken up over the last kBacklashContactShare of the gap
+// (a linear ramp of the transmitted rate), so the joint's rate stays continuous and its
+// acceleration finite: the payload then feels the engagement as the real boom's jerk rather than
+// a velocity step it could not follow.
+constexpr double kBacklashContactShare = 0.1;
+AxisMotion through_backlash(double gap, const AxisMotion& drive, double joint, double* joint_rate) {
+  const double half = 0.5 * gap, band = kBacklashContactShare * gap;
+  // Progress into the contact band on the side the drive pushes towards.
+  const double direction = drive.rate >= 0.0 ? 1.0 : -1.0;
+  const double u = (direction * (drive.position - joint) - (half - band)) / band;
+  if (u <= 0.0) {
+    *joint_rate = 0.0;
+    return {joint, 0.0, 0.0};
+  }
+  const double share = std::min(u, 1.0);
+  *joint_rate = share * drive.rate;
+  // d(share)/dt = direction * (drive rate - joint rate) / band inside the band.
+  const double share_rate = u < 1.0 ? direction * (drive.rate - *joint_rate) / band : 0.0;
+  return {joint, *joint_rate, share * drive.acc + share_rate * drive.rate};
+}
+
+// True where the effects leave an axis' drive chain exact (every field at its default). The
+// transport delay does not count: it shifts the command pieces, in either layout.
+bool is_exact_drive(const AxisEffects& e) {
+  const AxisEffects exact{};
+  return e.deadband == exact.deadband && e.rate_bias == exact.rate_bias &&
+         e.rate_max == exact.rate_max && e.rate_min == exact.rate_min && e.lag_s == exact.lag_s &&
+         e.coulomb_friction_V == exact.coulomb_friction_V && e.backlash == exact.backlash &&
+         e.scale == exact.scale;
+}
+
+class RunDynamics {
+ public:
+  RunDynamics(const CraneModel& model, const StartConfiguration& start) : model_(model) {
+    const bool servo = model.actuators.model == ActuatorModel::servo;
+    const double starts[kAxisCount] = {start.slew_rad, start.luff_rad, start.cable_m};
+    for (int a = 0; a < kAxisCount; ++a) {
+      AxisDrive& d = drive_[a];
+      d.servo = servo;
+      d.params = model.actuators.servo[a];
+      d.effects = model.effects.axis[a];
+      const double joint_per_servo_rad =
+          a == static_cast<int>(Axis::hoist) ? model.geometry.drum_radius_m : 1.0;
+      d.joint_per_motor = joint_per_servo_rad / d.params.gear_ratio;
+      d.start = starts[a];
+      if (servo) servo_rest_position_error(d.params, &d.rest_error_rad);
+      exact_drive_ = exact_drive_ && is_exact_drive(d.effects);
+    }
+  }
+
+  // True where no axis has a drive-chain effect (Layout<true> then holds the run).
+  bool exact_drive() const { return exact_drive_; }
+
+  // Joint motion of axis a at time t on the (delayed) command piece seg, from the axis' states s;
+  // fills their derivatives in dx.
+  template <bool kExact>
+  AxisMotion axis_motion(int a, double t, const RateSegment& seg, const double* s,
+                         double* dx) const {
+    const AxisDrive& d = drive_[a];
+    const AxisEffects& e = d.effects;
+
+    // Conditioned command, optionally lagged.
+    double u = seg.rate(t), du = seg.slope;
+    if constexpr (!kExact) {
+      const Conditioned c = condition(e, u, du);
+      u = c.rate;
+      du = c.slope;
+      if (e.lag_s > 0.0) {
+        u = s[kLaggedRate];
+        du = (c.rate - u) / e.lag_s;
+      }
+      dx[kLaggedRate] = e.lag_s > 0.0 ? du : 0.0;
+    }
+    dx[kCommandDone] = u;
+
+    // Actuator.
+    AxisMotion m{s[kCommandDone], u, du};
+    if (d.servo) {
+      const double motor_angle = s[kMotorAngle], motor_rate = s[kMotorRate];
+      const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
+      double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
+      if (!kExact && e.coulomb_friction_V != 0.0) {
+        v_m -= e.coulomb_friction_V * std::tanh(motor_rate / kFrictionBand_rad_s);
+      }
+      const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
+      dx[kMotorAngle] = motor_rate;
+      dx[kMotorRate] = motor_acc;
+      m = {d.joint_per_motor * motor_angle, d.joint_per_motor * motor_rate,
+           d.joint_per_motor * motor_acc};
+    } else {
+      dx[kMotorAngle] = dx[kMotorRate] = 0.0;
+    }
+
+    // Gear-ratio error, then backlash between drive and joint.
+    if constexpr (!kExact) {
+      m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
+      dx[kJointTravel] = 0.0;
+      if (e.backlash > 0.0) {
+        m = through_backlash(e.backlash, m, s[kJointTravel], &dx[kJointTravel]);
+      }
+    }
+    m.position += d.start;
+    return m;
+  }
+
+  template <bool kExact>
+  void derivative(double t, const typename Layout<kExact>::State& x, const RateSegment* seg,
+                  typename Layout<kExact>::State& dx) const {
+    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
+    AxisMotion m[kAxisCount];
+    for (int a = 0; a < kAxisCount; ++a) {
+      m[a] = axis_motion<kExact>(a, t, seg[a], &x[kPerAxis * a], &dx[kPerAxis * a]);
+    }
+    const double cable_m = m[2].position + model_.effects.cable_length_offset_m;
+    const JointKinematics q{m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
+                            m[1].acc,      cable_m,       m[2].rate, m[2].acc};
+    const SwingState s{x[kSwingBase], x[kSwingBase + 1], x[kSwingBase + 2], x[kSwingBase + 3]};
+    const SwingAcceleration acc = swing_acceleration(model_.geometry, model_.effects, q, s);
+    dx[kSwingBase] = s.tangential_rate;
+    dx[kSwingBase + 1] = s.radial_rate;
+    dx[kSwingBase + 2] = acc.tangential;
+    dx[kSwingBase + 3] = acc.radial;
+  }
+
+  // Keeps the backlash state inside its gap despite the integrator's discrete steps.
+  void constrain(typename Layout<false>::State& x) const {
+    for (int a = 0; a < kAxisCount; ++a) {
+      const AxisEffects& e = drive_[a].effects;
+      if (e.backlash <= 0.0) continue;
+      double* s = &x[kAxisStates * a];
+      const double drive = e.scale * (drive_[a].servo ? drive_[a].joint_per_motor * s[kMotorAngle]
+                                                      : s[kCommandDone]);
+      const double half = 0.5 * e.backlash;
+      s[kJointTravel] = std::clamp(s[kJointTravel], drive - half, drive + half);
+    }
+  }
+
+  template <bool kExact>
+  Sample sample(double t, const typename Layout<kExact>::State& x,
+                const JointCommands& commands) const {
+    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
+    Sample out;
+    out.t_s = t;
+    double derivative_scratch[kAxisStates];
+    for (int a = 0; a < kAxisCount; ++a) {
+      const AxisMotion m = axis_motion<kExact>(a, t, delayed_segment(commands, a, t),
+                                               &x[kPerAxis * a], derivative_scratch);
+      out.cmd_rate[a] = commands.axis[a].rate_at(t);
+      out.joint[a] = m.position;
+      out.joint_rate[a] = m.rate;
+    }
+    out.swing_tangential_rad = x[kSwingBase];
+    out.swing_radial_rad = x[kSwingBase + 1];
+    return out;
+  }
+
+  // The piece of axis a's command that the actuator sees at time t (after the transport delay).
+  RateSegment delayed_segment(const JointCommands& commands, int a, double t) const {
+    const double delay = drive_[a].effects.transport_delay_s;
+    RateSegment seg = commands.axis[a].segment_at(t - delay);
+    seg.t0_s += delay;
+    return seg;
+  }
+
+  double delay(int a) const { return drive_[a].effects.transport_delay_s; }
+
+ private:
+  const CraneModel& model_;
+  AxisDrive drive_[kAxisCount];
+  bool exact_drive_{true};
+};
+
+template <class State>
+bool all_finite(const State& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Times inside (0, duration) where some axis' delayed command has a knot, sorted, no repeats.
+std::vector<double> command_knots(const JointCommands& commands, const RunDynamics& dyn,
+                                  double duration_s) {
+  std::vector<double> knots;
+  for (int a = 0; a < kAxisCount; ++a) {
+    for (double t : commands.axis[a].knot_times_s()) {
+      const double t_seen = t + dyn.delay(a);
+      if (t_seen > 0.0 && t_seen < duration_s) knots.push_back(t_seen);
+    }
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  return knots;
+}
+
+template <bool kExact>
+SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
+                           const JointCommands& commands, const StartConfiguration& start,
+                           const SimulationOptions& options, SampleSink& sink) {
+  using State = typename Layout<kExact>::State;
+  constexpr int kSwingBase = Layout<kExact>::kSwingBase;
+  const double sample_dt = 1.0 / options.sample_hz;
+  const double h_nominal = sample_dt / std::ceil(sample_dt / options.max_step_s - 1e-9);
+  const std::size_t n_samples =
+      static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9)) + 1;
+  // Step boundaries closer than this to a sample or knot are merged with it.
+  const double merge_s = 1e-9;
+
+  State x{};
+  const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
+  x[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
+  x[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
+  // A run starts at rest: a lagged command starts from the conditioned zero command.
+  if constexpr (!kExact) {
+    for (int a = 0; a < kAxisCount; ++a) {
+      const AxisEffects& e = model.effects.axis[a];
+      if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+    }
+  }
+
+  if (!sink.on_sample(dyn.sample<kExact>(0.0, x, commands))) return SimulationStatus::stopped;
+
+  const std::vector<double> knots = command_knots(commands, dyn, options.duration_s);
+  std::size_t next_knot = 0;
+  double t = 0.0;
+  for (std::size_t k = 1; k < n_samples;) {
+    const double t_sample = static_cast<double>(k) / options.sample_hz;
+    while (next_knot < knots.size() && knots[next_knot] <= t + merge_s) ++next_knot;
+    const bool knot_first = next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
+    const double t_stop = knot_first ? knots[next_knot] : t_sample;
+
+    // Within [t, t_stop] every axis sees one linear piece of its command.
+    const double t_mid = 0.5 * (t + t_stop);
+    RateSegment seg[kAxisCount];
+    for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn.delayed_segment(commands, a, t_mid);
+    const auto derivative = [&](double ts, const State& xs, State& dxs) {
+      dyn.derivative<kExact>(ts, xs, seg, dxs);
+    };
+    const int n_steps = std::max(1, static_cast<int>(std::ceil((t_stop - t) / h_nominal - 1e-6)));
+    const double h = (t_stop - t) / n_steps;
+    for (int i = 0; i < n_steps; ++i) {
+      detail::rk4_step(derivative, t + i * h, h, x);
+      if constexpr (!kExact) dyn.constrain(x);
+    }
+    t = t_stop;
+    if (!all_finite(x)) return SimulationStatus::diverged;
+
+    if (knot_first) {
+      ++next_knot;
+      continue;
+    }
+    if (!sink.on_sample(dyn.sample<kExact>(t, x, commands))) return SimulationStatus::stopped;
+    ++k;
+  }
+  return SimulationStatus::completed;
+}
+
+SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
+                           const StartConfiguration& start, const SimulationOptions& options,
+                           SampleSink& sink) {
+  const RunDynamics dyn(model, start);
+  return dyn.exact_drive() ? integrate<true>(dyn, model, commands, start, options, sink)
+                           : integrate<false>(dyn, model, commands, start, options, sink);
+}
+
+}  // namespace
+
+SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,
+                          const StartConfiguration& start, const SimulationOptions& options,
+                          SampleSink& sink) {
+  // Callers validate user input (api/); options like these are a programming error.
+  if (!(options.sample_hz > 0.0) || !(options.max_step_s > 0.0) || !(options.duration_s >= 0.0)) {
+    throw std::invalid_argument("simulate: sample_hz and max_step_s must be > 0, duration_s >= 0");
+  }
+  if (!detail::has_sensor_effects(model.effects)) return integrate(model, commands, start, options, sink);
+  detail::SensorStage sensor(model.effects, options.sample_hz, sink);
+  return integrate(model, commands, start, options, sensor);
+}
+
+namespace {
+class CollectingSink final : public SampleSink {
+ public:
+  explicit CollectingSink(std::vector<Sample>& out) : out_(out) {}
+  bool on_sample(const Sample& sample) override {
+    out_.push_back(sample);
+    return true;
+  }
+
+ private:
+  std::vector<Sample>& out_;
+};
+}  // namespace
+
+RunLog simulate_run(const CraneModel& model, const JointCommands& commands,
+                    const StartConfiguration& start, const SimulationOptions& options) {
+  RunLog log;
+  log.samples.reserve(static_cast<std::size_t>(options.duration_s * options.sample_hz) + 2);
+  CollectingSink sink(log.samples);
+  log.status = simulate(model, commands, start, options, sink);
+  return log;
+}
+
+double default_duration_s(const CraneModel& model, const JointCommands& commands,
+                          const StartConfiguration& start) {
+  return commands.end_time_s() + 4.0 * pendulum_period_s(model.geometry, start.cable_m);
+}
+
+}  // namespace swingfree

@@ -1,0 +1,204 @@
+// Withheld-effect validation: runs generated with one library effect on (seeded random
+// parameters, several maneuvers with and without reversals, 0.02 deg swing noise, 0.01 deg
+// encoder quantization), diagnosed against the nominal model that lacks it. The right effect must
+// rank first, `where` must name its stage (and axis), the fit must recover its parameters and the
+// held-out error must shrink by at least 80 %. The full sweep with more trials is
+// scripts/confusion_matrix.sh.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swingfree/diagnose/diagnosis.hpp"
+#include "swingfree/sim/units.hpp"
+#include "synthetic_runs.hpp"
+#include "withheld_effects.hpp"
+
+namespace swingfree {
+namespace {
+
+std::string param_list(const CandidateScore& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.values.size(); ++i) {
+    out += " " + s.candidate.params[i].name + "=" + std::to_string(s.values[i]);
+  }
+  return out;
+}
+
+void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r) {
+  ASSERT_FALSE(r.selected.empty()) << "no effect found";
+  const CandidateScore& top = r.selected.front();
+  EXPECT_EQ(top.candidate.effect, w.effect) << top.candidate.label();
+  EXPECT_EQ(r.candidates.front().candidate.label(), top.candidate.label());
+  if (w.axis) {
+    ASSERT_TRUE(top.candidate.axis.has_value());
+    EXPECT_EQ(*top.candidate.axis, *w.axis);
+  }
+  // Where: the stage the effect acts in and, for an actuator, its axis.
+  const GapCell& where = r.nominal.where();
+  EXPECT_EQ(where.stage, effect_stage(w.effect)) << stage_name(where.stage);
+  if (w.axis) {
+    EXPECT_EQ(where.channel, axis_channel(*w.axis));
+  }
+  if (top.candidate.effect == w.effect) {
+    for (std::size_t i = 0; i < top.values.size(); ++i) {
+      const auto it = w.values.find(top.candidate.params[i].name);
+      ASSERT_NE(it, w.values.end()) << top.candidate.params[i].name;
+      EXPECT_NEAR(top.values[i], it->second.value, it->second.tolerance)
+          << top.candidate.params[i].name << param_list(top);
+    }
+  }
+  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+  EXPECT_GE(top.confidence, 0.5);
+}
+
+class WithheldEffect : public ::testing::TestWithParam<int> {};
+
+TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
+  const EffectId effect = static_cast<EffectId>(GetParam());
+  const CraneModel nominal = paper_servo_model();
+  std::mt19937 rng(100u + static_cast<unsigned>(GetParam()));
+  const testing::WithheldEffect w = testing::withhold(effect, Axis::slew, nominal, rng);
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 200u + static_cast<unsigned>(GetParam());
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(w.truth, spec));
+  EXPECT_TRUE(r.significant_gap);
+  expect_recovered(w, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, WithheldEffect, ::testing::Range(0, kEffectCount),
+                         [](const auto& info) {
+                           return std::string(effect_name(static_cast<EffectId>(info.param)));
+                         });
+
+TEST(WithheldEffectOnIdealActuators, SaturationIsTheDriveChainsRateLimit) {
+  // The ideal nominal model has no servo: saturation is fitted as the drive chain's rate limit.
+  const CraneModel nominal = paper_ideal_model();
+  std::mt19937 rng(5);
+  const testing::WithheldEffect w =
+      testing::withhold(EffectId::speed_saturation, Axis::slew, nominal, rng);
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 21;
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(w.truth, spec));
+  expect_recovered(w, r);
+}
+
+TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.of(Axis::slew).transport_delay_s = 0.2;
+  truth.effects.swing_damping_per_s = 0.25;
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 31;
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(truth, spec));
+  ASSERT_EQ(r.selected.size(), 2u);
+  std::vector<std::string> labels;
+  for (const auto& s : r.selected) labels.push_back(s.candidate.label());
+  std::sort(labels.begin(), labels.end());
+  EXPECT_EQ(labels[0], "swing_damping");
+  EXPECT_EQ(labels[1], "transport_delay(slew)");
+  for (const auto& s : r.selected) {
+    const double truth_value = s.candidate.effect == EffectId::swing_damping ? 0.25 : 0.2;
+    EXPECT_NEAR(s.values[0], truth_value, 0.03) << s.candidate.label();
+  }
+  // The second effect improved on the first, held out.
+  EXPECT_LT(r.selected[1].heldout_rms_after_rad, r.selected[0].heldout_rms_after_rad);
+  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+  EXPECT_LT(r.unexplained_pct, 20.0);
+}
+
+TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
+  // Saturation fitted alone absorbs part of a delay on the same axis; selecting the delay re-fits
+  // both, and no third effect is needed to mop up the bias.
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.of(Axis::slew).transport_delay_s = 0.15;
+  truth.actuators.of(Axis::slew).v_max_V = 6.5;
+  truth.actuators.of(Axis::slew).v_min_V = -6.5;
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 31;
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(truth, spec));
+  ASSERT_EQ(r.selected.size(), 2u);
+  EXPECT_EQ(r.selected[0].candidate.label(), "speed_saturation(slew)");
+  EXPECT_EQ(r.selected[1].candidate.label(), "transport_delay(slew)");
+  EXPECT_NEAR(r.selected[0].values[0], 6.5, 0.2);  // v_max, re-fitted with the delay
+  // These runs' negative moves never drive the amplifier to -6.5 V: v_min is flagged, not faked.
+  ASSERT_EQ(r.selected[0].identified.size(), 2u);
+  EXPECT_TRUE(r.selected[0].identified[0]);
+  EXPECT_FALSE(r.selected[0].identified[1]);
+  EXPECT_NEAR(r.selected[1].values[0], 0.15, 0.01);
+  EXPECT_NEAR(r.calibrated_model.actuators.of(Axis::slew).v_max_V, 6.5, 0.2);
+  EXPECT_LT(rad_to_deg(r.heldout_rms_after_rad), 0.03);
+}
+
+TEST(NoEffect, GivesAnEmptyVerdict) {
+  const CraneModel nominal = paper_servo_model();
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 41;
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(nominal, spec));
+  EXPECT_FALSE(r.significant_gap);
+  EXPECT_TRUE(r.selected.empty());
+  EXPECT_NEAR(rad_to_deg(r.heldout_rms_before_rad), 0.02, 0.003);  // the sensor noise
+  EXPECT_NEAR(rad_to_deg(r.noise_rms_rad), 0.02, 0.002);
+  EXPECT_DOUBLE_EQ(r.heldout_rms_after_rad, r.heldout_rms_before_rad);
+}
+
+TEST(ExplicitHoldout, ScoresOnlyTheHeldOutRuns) {
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.sensor_delay_s = 0.15;
+  testing::SyntheticSpec spec;
+  spec.runs = 3;
+  spec.seed = 51;
+  DiagnosisOptions options;
+  options.holdout = {2};
+  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(truth, spec), options);
+  EXPECT_FALSE(r.leave_one_out);
+  EXPECT_EQ(r.heldout_runs, std::vector<std::size_t>{2});
+  ASSERT_FALSE(r.selected.empty());
+  EXPECT_EQ(r.selected.front().candidate.effect, EffectId::sensor_delay);
+  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+}
+
+TEST(MixedSampleRates, AreDiagnosedEachOnItsOwnGrid) {
+  // Two runs logged at 100 Hz and two at 40 Hz, of different lengths: a damping effect is still
+  // found and fitted.
+  const CraneModel nominal = paper_servo_model();
+  CraneModel truth = nominal;
+  truth.effects.swing_damping_per_s = 0.2;
+  testing::SyntheticSpec fast, slow;
+  fast.runs = slow.runs = 2;
+  fast.seed = 71;
+  slow.seed = 72;
+  slow.sample_hz = 40.0;
+  slow.residual_s = 6.0;
+  std::vector<MeasuredRun> runs = testing::synthetic_runs(truth, fast);
+  for (MeasuredRun& r : testing::synthetic_runs(truth, slow)) runs.push_back(std::move(r));
+  ASSERT_NE(runs[0].size(), runs[2].size());
+  const DiagnosisReport r = diagnose(nominal, runs);
+  ASSERT_FALSE(r.selected.empty());
+  EXPECT_EQ(r.selected.front().candidate.effect, EffectId::swing_damping);
+  EXPECT_NEAR(r.selected.front().values[0], 0.2, 0.02);
+  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+}
+
+TEST(ValidateDiagnosis, RejectsHoldoutsThatLeaveNothingToFitOn) {
+  testing::SyntheticSpec spec;
+  spec.runs = 2;
+  const auto runs = testing::synthetic_runs(paper_servo_model(), spec);
+  DiagnosisOptions options;
+  options.holdout = {0, 1};
+  const auto issues = validate_diagnosis(runs, options);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "holdout");
+  options.holdout = {5};
+  EXPECT_EQ(validate_diagnosis(runs, options).front().field, "holdout[0]");
+  EXPECT_THROW(diagnose(paper_servo_model(), {runs[0]}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace swingfree

@@ -1,0 +1,101 @@
+#include "withheld_effects.hpp"
+
+#include <cmath>
+
+#include "swingfree/sim/units.hpp"
+
+namespace swingfree::testing {
+
+bool applicable(EffectId effect, const CraneModel& nominal) {
+  return effect != EffectId::coulomb_friction ||
+         nominal.actuators.model == ActuatorModel::servo;
+}
+
+WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, std::mt19937& rng) {
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto sign = [&] { return uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0; };
+  WithheldEffect w;
+  w.effect = effect;
+  if (effect_stage(effect) == Stage::actuator) w.axis = axis;
+  w.truth = nominal;
+  ServoParams& servo = w.truth.actuators.of(axis);
+  AxisEffects& chain = w.truth.effects.of(axis);
+  Effects& fx = w.truth.effects;
+  const bool is_servo = nominal.actuators.model == ActuatorModel::servo;
+  auto set = [&](const std::string& name, double& field, double value, double tolerance) {
+    field = value;
+    w.values[name] = {value, tolerance};
+  };
+  switch (effect) {
+    case EffectId::speed_saturation:
+      if (is_servo) {
+        set("v_max", servo.v_max_V, uniform(5.0, 7.5), 0.3);
+        set("v_min", servo.v_min_V, -uniform(5.0, 7.5), 0.3);
+      } else {
+        set("rate_max", chain.rate_max, deg_to_rad(uniform(6.0, 9.0)), deg_to_rad(0.3));
+        set("rate_min", chain.rate_min, -deg_to_rad(uniform(6.0, 9.0)), deg_to_rad(0.3));
+      }
+      break;
+    case EffectId::dead_zone:
+      if (is_servo) {
+        set("v_deadzone", servo.v_deadzone_V, uniform(0.8, 1.4), 0.15);
+      } else {
+        set("deadband", chain.deadband, deg_to_rad(uniform(0.5, 1.5)), deg_to_rad(0.15));
+      }
+      break;
+    case EffectId::amplifier_bias:
+      if (is_servo) {
+        set("v_bias", servo.v_bias_V, servo.v_bias_V + sign() * uniform(0.4, 0.9), 0.1);
+      } else {
+        set("rate_bias", chain.rate_bias, sign() * deg_to_rad(uniform(0.3, 0.8)), deg_to_rad(0.05));
+      }
+      break;
+    case EffectId::motor_lag:
+      if (is_servo) {
+        set("tau", servo.tau_s, uniform(0.1, 0.3), 0.03);
+        set("lag", chain.lag_s, 0.0, 0.03);  // the candidate's command lag stays off
+      } else {
+        set("lag", chain.lag_s, uniform(0.1, 0.3), 0.03);
+      }
+      break;
+    case EffectId::transport_delay:
+      set("transport_delay", chain.transport_delay_s, uniform(0.1, 0.3), 0.02);
+      break;
+    case EffectId::coulomb_friction:
+      set("coulomb_friction", chain.coulomb_friction_V, uniform(0.5, 1.2), 0.15);
+      break;
+    case EffectId::backlash:
+      set("backlash", chain.backlash, deg_to_rad(uniform(0.8, 2.0)), deg_to_rad(0.2));
+      break;
+    case EffectId::gear_ratio:
+      set("scale", chain.scale, 1.0 + sign() * uniform(0.04, 0.1), 0.01);
+      break;
+    case EffectId::cable_length:
+      set("cable_length_offset", fx.cable_length_offset_m, sign() * uniform(0.08, 0.2), 0.02);
+      break;
+    case EffectId::swing_damping:
+      set("swing_damping", fx.swing_damping_per_s, uniform(0.1, 0.4), 0.04);
+      break;
+    case EffectId::aero_drag:
+      set("aero_drag", fx.aero_drag_per_m, uniform(1.0, 4.0), 0.5);
+      break;
+    case EffectId::wind: {
+      const double magnitude = uniform(0.2, 0.6), direction = uniform(0.0, 2.0 * kPi);
+      set("wind_x", fx.wind_x_mps2, magnitude * std::cos(direction), 0.03);
+      set("wind_y", fx.wind_y_mps2, magnitude * std::sin(direction), 0.03);
+      break;
+    }
+    case EffectId::sensor_offset:
+      set("sensor_offset_tangential", fx.sensor_offset_tangential_rad,
+          sign() * deg_to_rad(uniform(0.5, 2.0)), deg_to_rad(0.05));
+      set("sensor_offset_radial", fx.sensor_offset_radial_rad,
+          sign() * deg_to_rad(uniform(0.5, 2.0)), deg_to_rad(0.05));
+      break;
+    case EffectId::sensor_delay:
+      set("sensor_delay", fx.sensor_delay_s, uniform(0.1, 0.3), 0.02);
+      break;
+  }
+  return w;
+}
+
+}  // namespace swingfree::testing

@@ -1,0 +1,34 @@
+// Truth models for withheld-effect validation: the nominal model with one library effect switched
+// on, at seeded random parameters in a realistic range, and the parameter values a diagnosis
+// should recover (by parameter name, with a tolerance).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "swingfree/diagnose/diagnosis_effects.hpp"
+#include "swingfree/sim/crane_model.hpp"
+
+namespace swingfree::testing {
+
+struct TrueValue {
+  double value{0.0};      // SI
+  double tolerance{0.0};  // accepted |fitted - value|, SI
+};
+
+struct WithheldEffect {
+  EffectId effect{EffectId::speed_saturation};
+  std::optional<Axis> axis{};
+  CraneModel truth{};
+  std::map<std::string, TrueValue> values;  // by EffectParam::name
+};
+
+// The nominal model with `effect` on (actuator effects on `axis`), parameters drawn from rng.
+WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, std::mt19937& rng);
+
+// Whether an effect exists for the nominal model (coulomb friction needs a servo).
+bool applicable(EffectId effect, const CraneModel& nominal);
+
+}  // namespace swingfree::testing

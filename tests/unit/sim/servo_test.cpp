@@ -1,0 +1,199 @@
+// The joint servos of the seed paper (eqs 4-10, Table 2, motor side with gear ratio N): saturated
+// speeds, the slew dead-zone's positioning error, the linear-range response against the
+// closed-loop solution, and an equilibrium start that does not move.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim_test_support.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
+
+namespace swingfree {
+namespace {
+
+constexpr int kSlew = static_cast<int>(Axis::slew);
+constexpr int kLuff = static_cast<int>(Axis::luff);
+constexpr int kHoist = static_cast<int>(Axis::hoist);
+constexpr double kDrumRadius_m = 0.017;
+
+// A constant joint-rate command on one axis from t = 0 to t_end, zero afterwards.
+JointCommands constant_command(int axis, double rate, double t_end_s) {
+  JointCommands c;
+  c.axis[axis] = RateProfile({0.0, t_end_s, t_end_s}, {rate, rate, 0.0});
+  return c;
+}
+
+RunLog run(const CraneModel& model, const JointCommands& c, const StartConfiguration& start,
+           double duration_s, double sample_hz = SimulationOptions{}.sample_hz,
+           double max_step_s = SimulationOptions{}.max_step_s) {
+  SimulationOptions options;
+  options.duration_s = duration_s;
+  options.sample_hz = sample_hz;
+  options.max_step_s = max_step_s;
+  RunLog log = simulate_run(model, c, start, options);
+  EXPECT_EQ(log.status, SimulationStatus::completed);
+  return log;
+}
+
+const StartConfiguration kStart{deg_to_rad(10.0), deg_to_rad(45.0), 1.0};
+
+// Saturated joint speed Km (Vmax + Vb - Vdz) / N, from Table 2's numbers as printed (deg/s per V
+// for Km): slew and luff in deg/s, the hoist in m/s of cable (drum radius times drum rate).
+TEST(Servo, SaturatedJointSpeedPerAxisAndDirection) {
+  struct Case {
+    int axis;
+    double command;   // far beyond the saturation speed (rad/s or m/s)
+    double expected;  // rad/s or m/s
+  };
+  const Case cases[] = {
+      {kSlew, +2.0, deg_to_rad(145.0 * (10.0 - 0.33 - 0.35) / 100.0)},
+      {kSlew, -2.0, deg_to_rad(145.0 * (-10.0 - 0.33 + 0.35) / 100.0)},
+      {kLuff, +2.0, deg_to_rad(143.0 * (11.3 - 1.85) / 100.0)},
+      {kLuff, -2.0, deg_to_rad(143.0 * (-11.3 - 1.85) / 100.0)},
+      {kHoist, +1.0, kDrumRadius_m * deg_to_rad(177.0 * (11.0 + 0.50) / 10.0)},
+      {kHoist, -1.0, kDrumRadius_m * deg_to_rad(177.0 * (-10.0 + 0.50) / 10.0)},
+  };
+  const CraneModel model = paper_servo_model();
+  for (const Case& c : cases) {
+    const RunLog log = run(model, constant_command(c.axis, c.command, 2.0), kStart, 1.0);
+    // One second is 100 motor time constants: the transient has decayed to e^-100.
+    const double steady = log.samples.back().joint_rate[c.axis];
+    std::printf("%s %+.0f: saturated joint speed %.9g (expected %.9g)\n",
+                axis_name(static_cast<Axis>(c.axis)), c.command, steady, c.expected);
+    EXPECT_NEAR(steady, c.expected, 1e-9 * std::abs(c.expected));
+    const ServoParams& p = model.actuators.servo[c.axis];
+    const double per_joint = c.axis == kHoist ? kDrumRadius_m : 1.0;
+    EXPECT_NEAR(per_joint * servo_saturated_joint_speed(p, c.command > 0.0), c.expected,
+                1e-12 * std::abs(c.expected));
+  }
+}
+
+// The dead band holds the slew wherever its motor stops with |KI e + Vb| <= Vdz: the joint ends
+// between (Vdz + Vb)/(KI N) beyond and (Vdz - Vb)/(KI N) short of its target (Table 2: -0.04 deg
+// and 1.36 deg short). A move that winds the loop up (here the paper's saturating slew, 40 deg in
+// 4.66 s) ends outside the band and creeps on the slow pole (~0.088 1/s) onto its edge: exactly
+// (Vdz - Vb)/(KI N) short moving positively, (Vdz + Vb)/(KI N) moving negatively. A gently
+// decelerated move can stop anywhere inside the band.
+TEST(Servo, SlewDeadZoneLeavesItsSteadyStateError) {
+  const CraneModel model = paper_servo_model();
+  const double ki_V_per_deg = 0.005, n = 100.0, vdz = 0.35, vb = -0.33;
+  const double upper_short_deg = (vdz - vb) / (ki_V_per_deg * n);
+  const double lower_short_deg = -(vdz + vb) / (ki_V_per_deg * n);
+  struct Case {
+    BangCoastBang move;
+    bool creeps_onto_edge;
+  };
+  const Case cases[] = {{{1.73, 2.58, 4.66, deg_to_rad(40.0)}, true},
+                        {{1.73, 2.58, 4.66, deg_to_rad(-40.0)}, true},
+                        {{2.0, 2.0, 5.0, deg_to_rad(10.0)}, false}};
+  for (const Case& c : cases) {
+    const JointCommands cmd = test::bcb_commands(c.move, BangCoastBang{}, BangCoastBang{});
+    // 250 s: after the move the creep has decayed by exp(-0.088 * 245) ~ 4e-10.
+    const RunLog log = run(model, cmd, kStart, 250.0, 10.0);
+    const double move_deg = rad_to_deg(c.move.distance);
+    const double target_deg = rad_to_deg(kStart.slew_rad) + move_deg;
+    const double final_deg = rad_to_deg(log.samples.back().joint[kSlew]);
+    const double shortfall_deg = move_deg > 0.0 ? target_deg - final_deg : final_deg - target_deg;
+    std::printf("slew move %+.0f deg in %.2f s: ends %.9f deg short\n", move_deg, c.move.tf_s,
+                shortfall_deg);
+    EXPECT_NEAR(rad_to_deg(log.samples.back().joint_rate[kSlew]), 0.0, 1e-9);
+    // The band, seen from the direction of the move.
+    const double near_edge = move_deg > 0.0 ? lower_short_deg : -upper_short_deg;
+    const double far_edge = move_deg > 0.0 ? upper_short_deg : -lower_short_deg;
+    if (c.creeps_onto_edge) {
+      EXPECT_NEAR(shortfall_deg, far_edge, 1e-6);
+    } else {
+      EXPECT_GT(shortfall_deg, near_edge);
+      EXPECT_LT(shortfall_deg, far_edge);
+    }
+  }
+}
+
+// Linear range of eqs 4-8 (no saturation, no dead-zone): on the motor side
+//   tau x'' + (1 + Km Kp) x' + Km KI x = Km (Kp + Kf) c' + Km KI c,
+// with c the commanded motor angle; the bias is held by the rest error. For c = r t the response
+// from rest is r t + A + c1 e^{s1 t} + c2 e^{s2 t}, A = r (Km Kf - 1) / (Km KI), s1,2 the roots
+// of tau s^2 + (1 + Km Kp) s + Km KI = 0. A rate held for T and then dropped to zero is, by
+// linearity, y(t) - y(t - T).
+struct ClosedLoop {
+  double tau, a1, a0, b1;  // tau s^2 + a1 s + a0, feed-forward b1 = Km (Kp + Kf)
+  // Motor-angle response to a unit commanded motor rate from t = 0 (zero before).
+  double ramp_response(double t) const {
+    if (t <= 0.0) return 0.0;
+    const double disc = std::sqrt(a1 * a1 - 4.0 * tau * a0);
+    const double s1 = (-a1 + disc) / (2.0 * tau), s2 = (-a1 - disc) / (2.0 * tau);
+    const double a = (b1 - a1) / a0;  // = (Km Kf - 1) / (Km KI)
+    const double c1 = (s2 * a - 1.0) / (s1 - s2), c2 = -a - c1;
+    return t + a + c1 * std::exp(s1 * t) + c2 * std::exp(s2 * t);
+  }
+};
+
+TEST(Servo, LinearRangeResponseMatchesClosedLoopPoles) {
+  struct Case {
+    int axis;
+    double km_deg_per_V_s, kp_V_s_per_deg, ki_V_per_deg, kf_V_s_per_deg, n;
+    double joint_per_motor_rad;  // 1/N (luff) or r/N (hoist)
+    double rate;                 // joint rate command, rad/s or m/s
+  };
+  const Case cases[] = {
+      {kLuff, 143.0, 0.02, 0.025, 0.0056, 100.0, 1.0 / 100.0, deg_to_rad(1.0)},
+      {kHoist, 177.0, 0.02, 0.025, 0.0050, 10.0, kDrumRadius_m / 10.0, 0.005},
+  };
+  const CraneModel model = paper_servo_model();
+  const double hold_s = 2.0, duration_s = 8.0;
+  for (const Case& c : cases) {
+    // Km*Kp, Km*KI, Km*Kf are unit-free or 1/s in degrees as in radians.
+    const ClosedLoop loop{0.01, 1.0 + c.km_deg_per_V_s * c.kp_V_s_per_deg,
+                          c.km_deg_per_V_s * c.ki_V_per_deg,
+                          c.km_deg_per_V_s * (c.kp_V_s_per_deg + c.kf_V_s_per_deg)};
+    const double start = c.axis == kLuff ? kStart.luff_rad : kStart.cable_m;
+    const double motor_rate = c.rate / c.joint_per_motor_rad;
+    const double moved = c.rate * hold_s;
+    // The difference is the integrator's, on the fast motor pole (h s2 ~ -1 at the default step);
+    // at 1e-4 s it is down to round-off.
+    struct Step {
+      double max_step_s, tolerance;
+    };
+    for (const Step step : {Step{SimulationOptions{}.max_step_s, 1e-5}, Step{1e-4, 1e-10}}) {
+      const RunLog log = run(model, constant_command(c.axis, c.rate, hold_s), kStart, duration_s,
+                             SimulationOptions{}.sample_hz, step.max_step_s);
+      double worst = 0.0;
+      for (const Sample& s : log.samples) {
+        const double motor = motor_rate * (loop.ramp_response(s.t_s) -
+                                           loop.ramp_response(s.t_s - hold_s));
+        worst =
+            std::max(worst, std::abs(s.joint[c.axis] - (start + c.joint_per_motor_rad * motor)));
+      }
+      std::printf("%s linear response, step %.4g s: max error %.3e of a %.3g move\n",
+                  axis_name(static_cast<Axis>(c.axis)), step.max_step_s, worst, moved);
+      EXPECT_LT(worst, step.tolerance * moved);
+    }
+  }
+}
+
+// Zero commands from a rest start: the servos hold their bias and the payload hangs still (with
+// wind, at its tilted rest direction), to round-off.
+TEST(Servo, EquilibriumStartDoesNotMove) {
+  for (const double wind_mps2 : {0.0, 0.5}) {
+    CraneModel model = paper_servo_model();
+    model.effects.wind_x_mps2 = wind_mps2;
+    model.effects.wind_y_mps2 = -0.5 * wind_mps2;
+    const StartConfiguration start{deg_to_rad(-15.0), deg_to_rad(48.0), 1.15};
+    const RunLog log = run(model, JointCommands{}, start, 20.0);
+    const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
+    const double start_joint[kAxisCount] = {start.slew_rad, start.luff_rad, start.cable_m};
+    for (const Sample& s : log.samples) {
+      for (int a = 0; a < kAxisCount; ++a) {
+        ASSERT_NEAR(s.joint[a], start_joint[a], 1e-12) << axis_name(static_cast<Axis>(a))
+                                                       << " at t = " << s.t_s;
+      }
+      ASSERT_NEAR(s.swing_tangential_rad, rest.tangential_rad, 1e-12) << "t = " << s.t_s;
+      ASSERT_NEAR(s.swing_radial_rad, rest.radial_rad, 1e-12) << "t = " << s.t_s;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swingfree
