@@ -17,6 +17,12 @@ add_library(swingfree_server_lib
   src/job_service.cpp
   src/server_config.cpp
   src/routes.cpp
+  src/http_support.cpp
+  src/maneuver_routes.cpp
+  src/diagnosis_routes.cpp
+  src/job_routes.cpp
+  src/simulate_route.cpp
+  src/operation_routes.cpp
   src/http_api.cpp
   src/simulation_solver.cpp
   src/solver_registry.cpp

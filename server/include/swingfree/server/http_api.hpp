@@ -1,4 +1,5 @@
-// The HTTP/JSON face of the service: installs every route of routes.hpp on a cpp-httplib server,
+// The HTTP/JSON face of the service: installs every route of routes.hpp on a cpp-httplib server
+// (the handlers, one source file per resource, are declared in server/src/route_handlers.hpp),
 // the error handlers (every error body is {"error": {"code", "message", "path"}}) and the
 // request metrics. httplib itself stays out of this header.
 #pragma once
