@@ -87,16 +87,8 @@ class GridProgress {
   std::mutex mutex_;
 };
 
-}  // namespace
-
-int run_precompute(std::span<const std::string> argv) {
-  const ParsedArgs args = parse_args(precompute_spec(), argv);
-  if (args.help_requested()) {
-    std::cout << help_text(precompute_spec());
-    return 0;
-  }
-  const std::string grid_file = *args.get("grid");
-  const std::string solver_name = args.get("solver").value_or(server::solver_names().front());
+// --jobs: the number of worker threads; default the number of cores.
+std::size_t jobs_option(const ParsedArgs& args) {
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   if (auto text = args.get("jobs")) {
     const double n = parse_number(*text, "--jobs");
@@ -106,13 +98,12 @@ int run_precompute(std::span<const std::string> argv) {
     }
     jobs = static_cast<std::size_t>(n);
   }
-  const std::unique_ptr<server::ManeuverSolver> solver = server::make_solver(solver_name);
-  if (!solver) {
-    throw api::InputError(api::error_code::invalid_option, "unknown solver '" + solver_name + "'",
-                          "--solver");
-  }
+  return jobs;
+}
 
-  // Expand and validate every request before computing anything.
+// Every request of the grid, expanded, validated and canonicalized, with its cache key, before
+// anything is computed.
+std::vector<Task> grid_tasks(const std::string& grid_file, const server::ManeuverSolver& solver) {
   const std::vector<json> requests = with_source(grid_file, [&] {
     return api::expand_grid(api::parse_json_text(read_text_file(grid_file, "--grid")));
   });
@@ -120,27 +111,38 @@ int run_precompute(std::span<const std::string> argv) {
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const std::string request_text =
         with_source(grid_file + ": request " + std::to_string(i + 1) + " " + requests[i].dump(),
-                    [&] { return solver->canonicalize(requests[i]).dump(); });
-    tasks.push_back({server::maneuver_key(*solver, request_text), request_text});
+                    [&] { return solver.canonicalize(requests[i]).dump(); });
+    tasks.push_back({server::maneuver_key(solver, request_text), request_text});
   }
+  return tasks;
+}
 
-  storage::ConnectionPool pool(*args.get("db"), jobs + 1);
-  storage::ManeuverStore store(pool);
+// The tasks whose maneuvers the store lacks, each key once; *present counts the keys it has.
+std::vector<Task> missing_tasks(std::vector<Task> tasks, storage::ManeuverStore& store,
+                                std::size_t* present) {
   std::vector<Task> todo;
-  std::size_t present = 0;
   std::unordered_set<std::string> seen;  // a grid may spell one request twice
   for (Task& t : tasks) {
     if (!seen.insert(t.key).second) continue;
     if (store.find_maneuver(t.key)) {
-      ++present;
+      ++*present;
     } else {
       todo.push_back(std::move(t));
     }
   }
-  std::fprintf(stderr, "precompute: %zu requests, %zu already in %s, %zu to compute on %zu threads\n",
-               requests.size(), present, args.get("db")->c_str(), todo.size(), jobs);
+  return todo;
+}
 
-  const InterruptGuard interrupt_guard;
+struct GridOutcome {
+  std::size_t done{0};
+  std::size_t failed{0};
+  std::string first_error;  // the first failure's request and message
+};
+
+// Solves the tasks on `jobs` threads, committing each maneuver as soon as it is computed; an
+// interrupt stops the workers (a stopped solve is not a result).
+GridOutcome compute_tasks(const std::vector<Task>& todo, server::ManeuverSolver& solver,
+                          storage::ManeuverStore& store, std::size_t jobs) {
   GridProgress progress(todo.size());
   std::atomic<std::size_t> next{0}, done{0}, failed{0};
   std::mutex error_mutex;
@@ -150,11 +152,11 @@ int run_precompute(std::span<const std::string> argv) {
       const std::size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
       try {
-        const json result = solver->solve(json::parse(todo[i].request), [](double, std::int64_t) {},
-                                          [] { return interrupted(); });
+        const json result = solver.solve(json::parse(todo[i].request), [](double, std::int64_t) {},
+                                         [] { return interrupted(); });
         if (interrupted()) return;  // a stopped solve is not a result
         store.put_maneuver({todo[i].key, todo[i].request, result.dump(), unix_now_ms(),
-                            solver->version()});
+                            solver.version()});
         ++done;
       } catch (const std::exception& e) {
         if (interrupted()) return;
@@ -169,16 +171,49 @@ int run_precompute(std::span<const std::string> argv) {
   for (std::size_t k = 0; k < std::min(jobs, todo.size()); ++k) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   progress.finish();
+  return {done.load(), failed.load(), first_error};
+}
+
+}  // namespace
+
+int run_precompute(std::span<const std::string> argv) {
+  const ParsedArgs args = parse_args(precompute_spec(), argv);
+  if (args.help_requested()) {
+    std::cout << help_text(precompute_spec());
+    return 0;
+  }
+  const std::string grid_file = *args.get("grid");
+  const std::string solver_name = args.get("solver").value_or(server::solver_names().front());
+  const std::size_t jobs = jobs_option(args);
+  const std::unique_ptr<server::ManeuverSolver> solver = server::make_solver(solver_name);
+  if (!solver) {
+    throw api::InputError(api::error_code::invalid_option, "unknown solver '" + solver_name + "'",
+                          "--solver");
+  }
+  std::vector<Task> tasks = grid_tasks(grid_file, *solver);
+  const std::size_t request_count = tasks.size();
+
+  storage::ConnectionPool pool(*args.get("db"), jobs + 1);
+  storage::ManeuverStore store(pool);
+  std::size_t present = 0;
+  const std::vector<Task> todo = missing_tasks(std::move(tasks), store, &present);
+  std::fprintf(stderr, "precompute: %zu requests, %zu already in %s, %zu to compute on %zu threads\n",
+               request_count, present, args.get("db")->c_str(), todo.size(), jobs);
+
+  const InterruptGuard interrupt_guard;
+  const GridOutcome outcome = compute_tasks(todo, *solver, store, jobs);
 
   std::fprintf(stderr, "precompute: %zu computed, %zu failed, %zu already present; database has %lld maneuvers\n",
-               done.load(), failed.load(), present,
+               outcome.done, outcome.failed, present,
                static_cast<long long>(store.count_maneuvers()));
-  if (!first_error.empty()) std::fprintf(stderr, "precompute: first failure: %s\n", first_error.c_str());
+  if (!outcome.first_error.empty()) {
+    std::fprintf(stderr, "precompute: first failure: %s\n", outcome.first_error.c_str());
+  }
   if (interrupted()) {
     std::fprintf(stderr, "precompute: interrupted; run the same command again to resume\n");
     return kInterruptedExitCode;
   }
-  return failed.load() ? 1 : 0;
+  return outcome.failed ? 1 : 0;
 }
 
 }  // namespace swingfree::cli

@@ -250,26 +250,7 @@ class Diagnoser {
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const EffectCandidate& c = candidates[i];
       tell("fitting " + c.label(), progress_fraction(0.5 * i / candidates.size()));
-      const std::vector<double>* warm = first_round_fit(c);
-      const detail::EffectFit fit = detail::fit_effect(
-          data_, base.all, c, all_, warm,
-          warm != nullptr ? options_.fold_evaluations : options_.fit_evaluations);
-      CandidateScore s;
-      s.candidate = c;
-      s.values = fit.values;
-      s.fit_status = fit.status;
-      s.identified = detail::identified_params(data_, base.all, c, all_, fit);
-      fit_group(base.all, fit, s);
-      CraneModel m = base.all;
-      apply_effect(s.group, s.group_values, m);
-      const double stage_before = detail::stage_loss(data_, base.all, c, all_);
-      s.insample_gap_removed_pct = removed_pct(group_share(analysis, c), stage_before,
-                                               detail::stage_loss(data_, m, c, all_));
-      std::vector<detail::SwingError> e;
-      for (const MeasuredRun& r : runs_) e.push_back(detail::full_chain_error(m, r));
-      s.insample_rms_rad = pooled_rms(e);
-      s.heldout_rms_before_rad = before;
-      scores.push_back(std::move(s));
+      scores.push_back(screen(base, analysis, c, before));
     }
     std::stable_sort(scores.begin(), scores.end(), [](const auto& a, const auto& b) {
       return a.insample_gap_removed_pct > b.insample_gap_removed_pct;
@@ -283,33 +264,77 @@ class Diagnoser {
     for (std::size_t j = 0; j < scored; ++j) {
       CandidateScore& s = scores[j];
       tell("held-out scoring of " + s.candidate.label(), progress_fraction(0.5 + 0.5 * j / scored));
-      const double share = group_share(analysis, s.candidate);
-      models[j] = base.fold;
-      double stage_before = 0.0, stage_after = 0.0;
-      for (std::size_t f = 0; f < folds_.size(); ++f) {
-        const detail::EffectFit fit = detail::fit_effect(data_, base.fold[f], s.group,
-                                                         folds_[f].train, &s.group_values,
-                                                         options_.fold_evaluations);
-        apply_effect(s.group, fit.values, models[j][f]);
-        for (std::size_t i : folds_[f].test) {
-          const double b = detail::stage_loss(data_, base.fold[f], s.candidate, {i});
-          const double a = detail::stage_loss(data_, models[j][f], s.candidate, {i});
-          stage_before += b;
-          stage_after += a;
-          removed_per_run[j][i] = removed_pct(share, b, a);
-        }
-      }
-      s.heldout_gap_removed_pct = removed_pct(share, stage_before, stage_after);
-      s.heldout_scored = true;
-      s.heldout_rms_after_rad = pooled_rms(heldout_errors(runs_, folds_, models[j]));
-      s.shrink_pct = shrink_pct(before, s.heldout_rms_after_rad);
-      const double excess_before = excess_rms(before, noise_);
-      const double excess_shrink =
-          shrink_pct(excess_before, excess_rms(s.heldout_rms_after_rad, noise_));
-      s.significant = s.shrink_pct >= options_.min_shrink_pct &&
-                      excess_shrink >= options_.min_excess_shrink_pct;
+      score_heldout(base, analysis, before, s, models[j], removed_per_run[j]);
     }
-    // Confidence: on how many held-out runs each scored candidate removes the largest share.
+    set_confidence(base_errors, removed_per_run, scores);
+    return best_first(std::move(scores), scored, std::move(models), fold_models);
+  }
+
+  // Screening of one candidate: its fit on all runs (warm-started from its first-round fit), the
+  // share of the gap it removes in its own stage and its in-sample full-chain error.
+  CandidateScore screen(const SelectionBase& base, const StageAnalysis& analysis,
+                        const EffectCandidate& c, double before) const {
+    const std::vector<double>* warm = first_round_fit(c);
+    const detail::EffectFit fit = detail::fit_effect(
+        data_, base.all, c, all_, warm,
+        warm != nullptr ? options_.fold_evaluations : options_.fit_evaluations);
+    CandidateScore s;
+    s.candidate = c;
+    s.values = fit.values;
+    s.fit_status = fit.status;
+    s.identified = detail::identified_params(data_, base.all, c, all_, fit);
+    fit_group(base.all, fit, s);
+    CraneModel m = base.all;
+    apply_effect(s.group, s.group_values, m);
+    const double stage_before = detail::stage_loss(data_, base.all, c, all_);
+    s.insample_gap_removed_pct = removed_pct(group_share(analysis, c), stage_before,
+                                             detail::stage_loss(data_, m, c, all_));
+    std::vector<detail::SwingError> e;
+    for (const MeasuredRun& r : runs_) e.push_back(detail::full_chain_error(m, r));
+    s.insample_rms_rad = pooled_rms(e);
+    s.heldout_rms_before_rad = before;
+    return s;
+  }
+
+  // Held-out scoring of a screened candidate: its group re-fitted on each fold's training runs
+  // (the fold models) and judged on the fold's test runs; removed_per_run receives the share of
+  // the gap it removes on each held-out run.
+  void score_heldout(const SelectionBase& base, const StageAnalysis& analysis, double before,
+                     CandidateScore& s, std::vector<CraneModel>& models,
+                     std::vector<double>& removed_per_run) const {
+    const double share = group_share(analysis, s.candidate);
+    models = base.fold;
+    double stage_before = 0.0, stage_after = 0.0;
+    for (std::size_t f = 0; f < folds_.size(); ++f) {
+      const detail::EffectFit fit = detail::fit_effect(data_, base.fold[f], s.group,
+                                                       folds_[f].train, &s.group_values,
+                                                       options_.fold_evaluations);
+      apply_effect(s.group, fit.values, models[f]);
+      for (std::size_t i : folds_[f].test) {
+        const double b = detail::stage_loss(data_, base.fold[f], s.candidate, {i});
+        const double a = detail::stage_loss(data_, models[f], s.candidate, {i});
+        stage_before += b;
+        stage_after += a;
+        removed_per_run[i] = removed_pct(share, b, a);
+      }
+    }
+    s.heldout_gap_removed_pct = removed_pct(share, stage_before, stage_after);
+    s.heldout_scored = true;
+    s.heldout_rms_after_rad = pooled_rms(heldout_errors(runs_, folds_, models));
+    s.shrink_pct = shrink_pct(before, s.heldout_rms_after_rad);
+    const double excess_before = excess_rms(before, noise_);
+    const double excess_shrink =
+        shrink_pct(excess_before, excess_rms(s.heldout_rms_after_rad, noise_));
+    s.significant = s.shrink_pct >= options_.min_shrink_pct &&
+                    excess_shrink >= options_.min_excess_shrink_pct;
+  }
+
+  // Confidence: on how many held-out runs each scored candidate (the first removed_per_run.size()
+  // scores) removes the largest share.
+  void set_confidence(const std::vector<detail::SwingError>& base_errors,
+                      const std::vector<std::vector<double>>& removed_per_run,
+                      std::vector<CandidateScore>& scores) const {
+    const std::size_t scored = removed_per_run.size();
     std::size_t n_test = 0;
     for (std::size_t i = 0; i < runs_.size(); ++i) {
       if (base_errors[i].count == 0) continue;
@@ -321,9 +346,14 @@ class Diagnoser {
       scores[winner].confidence += 1.0;
     }
     for (std::size_t j = 0; j < scored; ++j) scores[j].confidence /= std::max<std::size_t>(1, n_test);
+  }
 
-    // Best first: held-out scored by the share they remove held out, then the rest in screening
-    // order.
+  // Best first: held-out scored (the first `scored`) by the share they remove held out, then the
+  // rest in screening order; fold_models receives the scored ones' models in that order.
+  static std::vector<CandidateScore> best_first(std::vector<CandidateScore> scores,
+                                                std::size_t scored,
+                                                std::vector<std::vector<CraneModel>> models,
+                                                std::vector<std::vector<CraneModel>>* fold_models) {
     std::vector<std::size_t> order(scores.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

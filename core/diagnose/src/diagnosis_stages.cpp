@@ -41,6 +41,9 @@ struct RunParts {
   std::vector<Phase> swing_phase;
 };
 
+// Per run and swing channel, the payload-stage error left after the sensor's fit.
+using SwingResidual = std::vector<std::array<std::vector<double>, kSwingChannels>>;
+
 std::size_t cell_index(Stage s, int channel, Phase p) {
   // actuator: channels 0..2; payload and sensor: swing channels 0..1.
   const std::size_t base = s == Stage::actuator ? 0
@@ -51,8 +54,8 @@ std::size_t cell_index(Stage s, int channel, Phase p) {
 
 // The sensor's share: one delay and per-channel offsets over every run, fitted by least squares
 // (offsets in closed form, the delay on the sample grid). Returns the residual after the fit.
-std::vector<std::array<std::vector<double>, kSwingChannels>> sensor_residual(
-    const std::vector<RunParts>& parts, const std::vector<MeasuredRun>& runs) {
+SwingResidual sensor_residual(const std::vector<RunParts>& parts,
+                              const std::vector<MeasuredRun>& runs) {
   const double hz = runs.front().sample_hz;
   const int max_shift = static_cast<int>(std::floor(kMaxSensorDelay_s * hz));
   int best_shift = 0;
@@ -87,7 +90,7 @@ std::vector<std::array<std::vector<double>, kSwingChannels>> sensor_residual(
       best_offset = offset;
     }
   }
-  std::vector<std::array<std::vector<double>, kSwingChannels>> out(parts.size());
+  SwingResidual out(parts.size());
   for (std::size_t r = 0; r < parts.size(); ++r) {
     const int sh = static_cast<int>(std::lround(best_shift * runs[r].sample_hz / hz));
     for (int c = 0; c < kSwingChannels; ++c) {
@@ -184,8 +187,12 @@ double StageAnalysis::stage_share(Stage s) const {
   return sum;
 }
 
-StageAnalysis analyze_stages(const CraneModel& model, const std::vector<MeasuredRun>& runs) {
-  StageAnalysis out;
+namespace {
+
+// The cells of StageAnalysis, every energy zero, in cell_index order: actuator x the three joint
+// channels, then payload and sensor x the two swing channels, each x the four phases.
+std::vector<GapCell> empty_cells() {
+  std::vector<GapCell> cells;
   for (Stage s : {Stage::actuator, Stage::payload, Stage::sensor}) {
     const int channels = s == Stage::actuator ? kAxisCount : kSwingChannels;
     for (int c = 0; c < channels; ++c) {
@@ -195,85 +202,125 @@ StageAnalysis analyze_stages(const CraneModel& model, const std::vector<Measured
         cell.channel = s == Stage::actuator ? static_cast<Channel>(c)
                                             : static_cast<Channel>(kAxisCount + c);
         cell.phase = static_cast<Phase>(p);
-        out.cells.push_back(cell);
+        cells.push_back(cell);
       }
     }
   }
+  return cells;
+}
 
+// What the model predicts for one run: the full chain driven by its commands, and the payload
+// replayed on the measured (smoothed) joints and on the simulated joints.
+struct RunPrediction {
+  MeasuredMotion measured;
+  RunSignals sim;
+  RunSignals on_measured;
+  RunSignals on_simulated;
+  bool completed() const {
+    return sim.completed && on_measured.completed && on_simulated.completed;
+  }
+};
+
+RunPrediction predict_run(const CraneModel& model, const MeasuredRun& run) {
+  RunPrediction out;
+  out.measured = smoothed_motion(run);
+  out.sim = simulate_signals(model, run);
+  out.on_measured = replay_signals(model, out.measured.path);
+  out.on_simulated = replay_signals(model, signal_path(out.sim, run.sample_hz));
+  return out;
+}
+
+RunParts run_parts(const MeasuredRun& run, const RunPrediction& prediction) {
+  RunParts part;
+  part.measured = {run.swing_tangential_rad, run.swing_radial_rad};
+  part.replay_measured = {prediction.on_measured.swing_tangential_rad,
+                          prediction.on_measured.swing_radial_rad};
+  const double swing_end = commands_end_s(run.commands);
+  part.swing_phase = command_phases(run.commands.of(primary_axis(run.commands)), swing_end,
+                                    run.sample_hz, run.size());
+  return part;
+}
+
+// Sums of squares behind GapFigures, over every sample of every run.
+struct FigureSums {
   std::array<double, kAxisCount> joint_sq{};
   std::array<double, kSwingChannels> payload_sq{}, full_sq{};
-  std::size_t n_total = 0;
-  std::vector<RunParts> parts(runs.size());
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const MeasuredRun& run = runs[r];
-    const std::size_t n = run.size();
-    const double dt = 1.0 / run.sample_hz;
-    RunParts& part = parts[r];
-    const MeasuredMotion measured = smoothed_motion(run);
-    const RunSignals sim = simulate_signals(model, run);
-    const RunSignals on_measured = replay_signals(model, measured.path);
-    const RunSignals on_simulated = replay_signals(model, signal_path(sim, run.sample_hz));
-    if (!sim.completed || !on_measured.completed || !on_simulated.completed) {
-      out.completed = false;
-      return out;
-    }
-    part.measured = {run.swing_tangential_rad, run.swing_radial_rad};
-    part.replay_measured = {on_measured.swing_tangential_rad, on_measured.swing_radial_rad};
-    const double swing_end = commands_end_s(run.commands);
-    part.swing_phase = command_phases(run.commands.of(primary_axis(run.commands)), swing_end,
-                                      run.sample_hz, n);
+  std::size_t samples{0};
+};
 
-    // Figures.
-    for (std::size_t k = 0; k < n; ++k) {
-      for (int a = 0; a < kAxisCount; ++a) {
-        const double d = sim.joint[a][k] - run.joint[a][k];
-        joint_sq[a] += d * d;
-      }
-      const double full[2] = {sim.swing_tangential_rad[k] - run.swing_tangential_rad[k],
-                              sim.swing_radial_rad[k] - run.swing_radial_rad[k]};
-      for (int c = 0; c < kSwingChannels; ++c) {
-        const double p = part.replay_measured[c][k] - part.measured[c][k];
-        payload_sq[c] += p * p;
-        full_sq[c] += full[c] * full[c];
-      }
-    }
-    n_total += n;
-
-    // Actuator stage, per axis: the swing its joint error causes, split by its rate error.
+void add_figure_sums(const MeasuredRun& run, const RunSignals& sim, const RunParts& part,
+                     FigureSums& sums) {
+  const std::size_t n = run.size();
+  for (std::size_t k = 0; k < n; ++k) {
     for (int a = 0; a < kAxisCount; ++a) {
-      const RateProfile& profile = run.commands.axis[a];
-      part.axis_phase[a] = command_phases(profile, active_end_s(profile), run.sample_hz, n);
-      JointPath mixed = signal_path(sim, run.sample_hz);
-      mixed.position[a] = measured.path.position[a];
-      const RunSignals on_mixed = replay_signals(model, mixed);
-      if (!on_mixed.completed) {
-        out.completed = false;
-        return out;
-      }
-      double energy = 0.0;
-      std::array<double, kPhaseCount> weight{};
-      std::array<double, kPhaseCount> samples{};
-      for (std::size_t k = 0; k < n; ++k) {
-        const double e1 = on_simulated.swing_tangential_rad[k] - on_mixed.swing_tangential_rad[k];
-        const double e2 = on_simulated.swing_radial_rad[k] - on_mixed.swing_radial_rad[k];
-        energy += (e1 * e1 + e2 * e2) * dt;
-        const double w = sim.joint_rate[a][k] - measured.rate[a][k];
-        const int p = static_cast<int>(part.axis_phase[a][k]);
-        weight[p] += w * w;
-        samples[p] += 1.0;
-      }
-      double weight_sum = 0.0;
-      for (double w : weight) weight_sum += w;
-      for (int p = 0; p < kPhaseCount; ++p) {
-        const double f = weight_sum > 0.0 ? weight[p] / weight_sum : samples[p] / n;
-        out.cells[cell_index(Stage::actuator, a, static_cast<Phase>(p))].energy_rad2_s +=
-            energy * f;
-      }
+      const double d = sim.joint[a][k] - run.joint[a][k];
+      sums.joint_sq[a] += d * d;
+    }
+    const double full[2] = {sim.swing_tangential_rad[k] - run.swing_tangential_rad[k],
+                            sim.swing_radial_rad[k] - run.swing_radial_rad[k]};
+    for (int c = 0; c < kSwingChannels; ++c) {
+      const double p = part.replay_measured[c][k] - part.measured[c][k];
+      sums.payload_sq[c] += p * p;
+      sums.full_sq[c] += full[c] * full[c];
     }
   }
+  sums.samples += n;
+}
 
-  // Payload and sensor stages.
-  const auto residual = sensor_residual(parts, runs);
+GapFigures figures_of(const FigureSums& sums) {
+  GapFigures figures{};
+  for (int a = 0; a < kAxisCount; ++a) figures.joint_rms[a] = rms(sums.joint_sq[a], sums.samples);
+  for (int c = 0; c < kSwingChannels; ++c) {
+    figures.payload_swing_rms_rad[c] = rms(sums.payload_sq[c], sums.samples);
+    figures.full_swing_rms_rad[c] = rms(sums.full_sq[c], sums.samples);
+  }
+  figures.full_chain_rms_rad = rms(sums.full_sq[0] + sums.full_sq[1], 2 * sums.samples);
+  return figures;
+}
+
+// Actuator stage, per axis: the swing its joint error causes (the payload replayed on the
+// simulated joints with this axis measured), split over the phases by its rate error. Sets the
+// run's axis phases. False when a replay diverges.
+bool add_actuator_energy(const CraneModel& model, const MeasuredRun& run,
+                         const RunPrediction& prediction, RunParts& part,
+                         std::vector<GapCell>& cells) {
+  const std::size_t n = run.size();
+  const double dt = 1.0 / run.sample_hz;
+  const RunSignals& sim = prediction.sim;
+  const RunSignals& on_simulated = prediction.on_simulated;
+  for (int a = 0; a < kAxisCount; ++a) {
+    const RateProfile& profile = run.commands.axis[a];
+    part.axis_phase[a] = command_phases(profile, active_end_s(profile), run.sample_hz, n);
+    JointPath mixed = signal_path(sim, run.sample_hz);
+    mixed.position[a] = prediction.measured.path.position[a];
+    const RunSignals on_mixed = replay_signals(model, mixed);
+    if (!on_mixed.completed) return false;
+    double energy = 0.0;
+    std::array<double, kPhaseCount> weight{};
+    std::array<double, kPhaseCount> samples{};
+    for (std::size_t k = 0; k < n; ++k) {
+      const double e1 = on_simulated.swing_tangential_rad[k] - on_mixed.swing_tangential_rad[k];
+      const double e2 = on_simulated.swing_radial_rad[k] - on_mixed.swing_radial_rad[k];
+      energy += (e1 * e1 + e2 * e2) * dt;
+      const double w = sim.joint_rate[a][k] - prediction.measured.rate[a][k];
+      const int p = static_cast<int>(part.axis_phase[a][k]);
+      weight[p] += w * w;
+      samples[p] += 1.0;
+    }
+    double weight_sum = 0.0;
+    for (double w : weight) weight_sum += w;
+    for (int p = 0; p < kPhaseCount; ++p) {
+      const double f = weight_sum > 0.0 ? weight[p] / weight_sum : samples[p] / n;
+      cells[cell_index(Stage::actuator, a, static_cast<Phase>(p))].energy_rad2_s += energy * f;
+    }
+  }
+  return true;
+}
+
+// Whether the sensor fit explains the payload-stage error (kMinSensorExplained of it, or all
+// but kSensorNoiseFactor times the swing noise).
+bool sensor_explains(const std::vector<RunParts>& parts, const std::vector<MeasuredRun>& runs,
+                     const SwingResidual& residual) {
   double before = 0.0, after = 0.0, noise_sq = 0.0;
   std::size_t terms = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -288,9 +335,14 @@ StageAnalysis analyze_stages(const CraneModel& model, const std::vector<Measured
     }
   }
   const double noise_floor = kSensorNoiseFactor * kSensorNoiseFactor * noise_sq * 2.0 / terms;
-  const bool sensor = before > 0.0 && before - after > 0.0 &&
-                      (before - after >= kMinSensorExplained * before ||
-                       after / terms <= noise_floor);
+  return before > 0.0 && before - after > 0.0 &&
+         (before - after >= kMinSensorExplained * before || after / terms <= noise_floor);
+}
+
+// Payload and sensor stages: the payload-stage error by swing phase, the sensor's share of it
+// (what its fit removes) when the sensor explains it, the payload's the rest.
+void add_swing_energy(const std::vector<RunParts>& parts, const std::vector<MeasuredRun>& runs,
+                      const SwingResidual& residual, bool sensor, std::vector<GapCell>& cells) {
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const double dt = 1.0 / runs[r].sample_hz;
     for (int c = 0; c < kSwingChannels; ++c) {
@@ -298,23 +350,44 @@ StageAnalysis analyze_stages(const CraneModel& model, const std::vector<Measured
         const double p = parts[r].replay_measured[c][k] - parts[r].measured[c][k];
         const double rest = sensor ? residual[r][c][k] : p;
         const Phase phase = parts[r].swing_phase[k];
-        out.cells[cell_index(Stage::payload, c, phase)].energy_rad2_s += rest * rest * dt;
-        out.cells[cell_index(Stage::sensor, c, phase)].energy_rad2_s +=
+        cells[cell_index(Stage::payload, c, phase)].energy_rad2_s += rest * rest * dt;
+        cells[cell_index(Stage::sensor, c, phase)].energy_rad2_s +=
             std::max(0.0, p * p - rest * rest) * dt;
       }
     }
   }
+}
 
+void set_shares(std::vector<GapCell>& cells) {
   double total = 0.0;
-  for (const GapCell& c : out.cells) total += c.energy_rad2_s;
-  for (GapCell& c : out.cells) c.share = total > 0.0 ? c.energy_rad2_s / total : 0.0;
+  for (const GapCell& c : cells) total += c.energy_rad2_s;
+  for (GapCell& c : cells) c.share = total > 0.0 ? c.energy_rad2_s / total : 0.0;
+}
 
-  for (int a = 0; a < kAxisCount; ++a) out.figures.joint_rms[a] = rms(joint_sq[a], n_total);
-  for (int c = 0; c < kSwingChannels; ++c) {
-    out.figures.payload_swing_rms_rad[c] = rms(payload_sq[c], n_total);
-    out.figures.full_swing_rms_rad[c] = rms(full_sq[c], n_total);
+}  // namespace
+
+StageAnalysis analyze_stages(const CraneModel& model, const std::vector<MeasuredRun>& runs) {
+  StageAnalysis out;
+  out.cells = empty_cells();
+  FigureSums sums;
+  std::vector<RunParts> parts(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const RunPrediction prediction = predict_run(model, runs[r]);
+    if (!prediction.completed()) {
+      out.completed = false;
+      return out;
+    }
+    parts[r] = run_parts(runs[r], prediction);
+    add_figure_sums(runs[r], prediction.sim, parts[r], sums);
+    if (!add_actuator_energy(model, runs[r], prediction, parts[r], out.cells)) {
+      out.completed = false;
+      return out;
+    }
   }
-  out.figures.full_chain_rms_rad = rms(full_sq[0] + full_sq[1], 2 * n_total);
+  const SwingResidual residual = sensor_residual(parts, runs);
+  add_swing_energy(parts, runs, residual, sensor_explains(parts, runs, residual), out.cells);
+  set_shares(out.cells);
+  out.figures = figures_of(sums);
   return out;
 }
 

@@ -11,6 +11,7 @@ bool applicable(EffectId effect, const CraneModel& nominal) {
          nominal.actuators.model == ActuatorModel::servo;
 }
 
+// Longer than most: one switch case per library effect, a table of ranges best read in one piece.
 WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, std::mt19937& rng) {
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   auto sign = [&] { return uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0; };
