@@ -13,8 +13,8 @@ namespace swingfree {
 
 namespace {
 
-// State layout: per axis kAxisStates values (kExactAxisStates without drive-chain effects), then
-// the swing (tangential, radial and their rates).
+// State layout: per axis kAxisStates values (kCompactAxisStates without drive-chain effects),
+// then the swing (tangential, radial and their rates).
 enum AxisState {
   kMotorAngle = 0,  // servo: motor angle relative to its start (rad)
   kMotorRate,       // servo: motor rate (rad/s)
@@ -23,14 +23,18 @@ enum AxisState {
   kJointTravel,     // joint travel after scale and backlash (only with backlash)
   kAxisStates
 };
-constexpr int kExactAxisStates = kLaggedRate;
+constexpr int kCompactAxisStates = kLaggedRate;
 
-// The state of a run. kExact: no axis has a drive-chain effect (the common case and the
+// The states a run carries. compact: no axis has a drive-chain effect (the common case and the
 // optimizer's inner loop), so the chain's states are left out and its steps skipped; what remains
-// is computed by the same arithmetic in both layouts, so both give the same bits.
-template <bool kExact>
+// is computed by the same arithmetic in both layouts, so both give the same bits. full: every
+// state of every axis.
+enum class StateLayout { compact, full };
+
+template <StateLayout kLayout>
 struct Layout {
-  static constexpr int kPerAxis = kExact ? kExactAxisStates : kAxisStates;
+  static constexpr int kPerAxis =
+      kLayout == StateLayout::compact ? kCompactAxisStates : kAxisStates;
   static constexpr int kSwingBase = kPerAxis * kAxisCount;
   using State = std::array<double, kSwingBase + 4>;
 };
@@ -95,14 +99,14 @@ AxisMotion through_backlash(double gap, const AxisMotion& drive, double joint, d
   return {joint, *joint_rate, share * drive.acc + share_rate * drive.rate};
 }
 
-// True where the effects leave an axis' drive chain exact (every field at its default). The
-// transport delay does not count: it shifts the command pieces, in either layout.
-bool is_exact_drive(const AxisEffects& e) {
-  const AxisEffects exact{};
-  return e.deadband == exact.deadband && e.rate_bias == exact.rate_bias &&
-         e.rate_max == exact.rate_max && e.rate_min == exact.rate_min && e.lag_s == exact.lag_s &&
-         e.coulomb_friction_V == exact.coulomb_friction_V && e.backlash == exact.backlash &&
-         e.scale == exact.scale;
+// True where an axis has no drive-chain effect (every field at its default). The transport delay
+// does not count: it shifts the command pieces, in either layout.
+bool has_no_drive_effects(const AxisEffects& e) {
+  const AxisEffects none{};
+  return e.deadband == none.deadband && e.rate_bias == none.rate_bias &&
+         e.rate_max == none.rate_max && e.rate_min == none.rate_min && e.lag_s == none.lag_s &&
+         e.coulomb_friction_V == none.coulomb_friction_V && e.backlash == none.backlash &&
+         e.scale == none.scale;
 }
 
 class RunDynamics {
@@ -120,16 +124,16 @@ class RunDynamics {
       d.joint_per_motor = joint_per_servo_rad / d.params.gear_ratio;
       d.start = starts[a];
       if (servo) servo_rest_position_error(d.params, &d.rest_error_rad);
-      exact_drive_ = exact_drive_ && is_exact_drive(d.effects);
+      no_drive_effects_ = no_drive_effects_ && has_no_drive_effects(d.effects);
     }
   }
 
-  // True where no axis has a drive-chain effect (Layout<true> then holds the run).
-  bool exact_drive() const { return exact_drive_; }
+  // True where no axis has a drive-chain effect (the compact layout then holds the run).
+  bool no_drive_effects() const { return no_drive_effects_; }
 
   // Joint motion of axis a at time t on the (delayed) command piece seg, from the axis' states s;
   // fills their derivatives in dx.
-  template <bool kExact>
+  template <StateLayout kLayout>
   AxisMotion axis_motion(int a, double t, const RateSegment& seg, const double* s,
                          double* dx) const {
     const AxisDrive& d = drive_[a];
@@ -137,7 +141,7 @@ class RunDynamics {
 
     // Conditioned command, optionally lagged.
     double u = seg.rate(t), du = seg.slope;
-    if constexpr (!kExact) {
+    if constexpr (kLayout == StateLayout::full) {
       const Conditioned c = condition(e, u, du);
       u = c.rate;
       du = c.slope;
@@ -155,7 +159,7 @@ class RunDynamics {
       const double motor_angle = s[kMotorAngle], motor_rate = s[kMotorRate];
       const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
       double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
-      if (!kExact && e.coulomb_friction_V != 0.0) {
+      if (kLayout == StateLayout::full && e.coulomb_friction_V != 0.0) {
         v_m -= e.coulomb_friction_V * std::tanh(motor_rate / kFrictionBand_rad_s);
       }
       const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
@@ -168,7 +172,7 @@ class RunDynamics {
     }
 
     // Gear-ratio error, then backlash between drive and joint.
-    if constexpr (!kExact) {
+    if constexpr (kLayout == StateLayout::full) {
       m = {e.scale * m.position, e.scale * m.rate, e.scale * m.acc};
       dx[kJointTravel] = 0.0;
       if (e.backlash > 0.0) {
@@ -179,13 +183,13 @@ class RunDynamics {
     return m;
   }
 
-  template <bool kExact>
-  void derivative(double t, const typename Layout<kExact>::State& x, const RateSegment* seg,
-                  typename Layout<kExact>::State& dx) const {
-    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
+  template <StateLayout kLayout>
+  void derivative(double t, const typename Layout<kLayout>::State& x, const RateSegment* seg,
+                  typename Layout<kLayout>::State& dx) const {
+    constexpr int kPerAxis = Layout<kLayout>::kPerAxis, kSwingBase = Layout<kLayout>::kSwingBase;
     AxisMotion m[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) {
-      m[a] = axis_motion<kExact>(a, t, seg[a], &x[kPerAxis * a], &dx[kPerAxis * a]);
+      m[a] = axis_motion<kLayout>(a, t, seg[a], &x[kPerAxis * a], &dx[kPerAxis * a]);
     }
     const double cable_m = m[2].position + model_.effects.cable_length_offset_m;
     const JointKinematics q{m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
@@ -199,7 +203,7 @@ class RunDynamics {
   }
 
   // Keeps the backlash state inside its gap despite the integrator's discrete steps.
-  void constrain(typename Layout<false>::State& x) const {
+  void constrain(typename Layout<StateLayout::full>::State& x) const {
     for (int a = 0; a < kAxisCount; ++a) {
       const AxisEffects& e = drive_[a].effects;
       if (e.backlash <= 0.0) continue;
@@ -211,16 +215,16 @@ class RunDynamics {
     }
   }
 
-  template <bool kExact>
-  Sample sample(double t, const typename Layout<kExact>::State& x,
+  template <StateLayout kLayout>
+  Sample sample(double t, const typename Layout<kLayout>::State& x,
                 const JointCommands& commands) const {
-    constexpr int kPerAxis = Layout<kExact>::kPerAxis, kSwingBase = Layout<kExact>::kSwingBase;
+    constexpr int kPerAxis = Layout<kLayout>::kPerAxis, kSwingBase = Layout<kLayout>::kSwingBase;
     Sample out;
     out.t_s = t;
     double derivative_scratch[kAxisStates];
     for (int a = 0; a < kAxisCount; ++a) {
-      const AxisMotion m = axis_motion<kExact>(a, t, delayed_segment(commands, a, t),
-                                               &x[kPerAxis * a], derivative_scratch);
+      const AxisMotion m = axis_motion<kLayout>(a, t, delayed_segment(commands, a, t),
+                                                &x[kPerAxis * a], derivative_scratch);
       out.cmd_rate[a] = commands.axis[a].rate_at(t);
       out.joint[a] = m.position;
       out.joint_rate[a] = m.rate;
@@ -243,7 +247,7 @@ class RunDynamics {
  private:
   const CraneModel& model_;
   AxisDrive drive_[kAxisCount];
-  bool exact_drive_{true};
+  bool no_drive_effects_{true};
 };
 
 template <class State>
@@ -266,12 +270,12 @@ std::vector<double> command_knots(const JointCommands& commands, const RunDynami
   return knots;
 }
 
-template <bool kExact>
+template <StateLayout kLayout>
 SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
                            const JointCommands& commands, const StartConfiguration& start,
                            const SimulationOptions& options, SampleSink& sink) {
-  using State = typename Layout<kExact>::State;
-  constexpr int kSwingBase = Layout<kExact>::kSwingBase;
+  using State = typename Layout<kLayout>::State;
+  constexpr int kSwingBase = Layout<kLayout>::kSwingBase;
   const double sample_dt = 1.0 / options.sample_hz;
   const double h_nominal = sample_dt / std::ceil(sample_dt / options.max_step_s - 1e-9);
   const std::size_t n_samples =
@@ -284,14 +288,14 @@ SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
   x[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
   x[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
   // A run starts at rest: a lagged command starts from the conditioned zero command.
-  if constexpr (!kExact) {
+  if constexpr (kLayout == StateLayout::full) {
     for (int a = 0; a < kAxisCount; ++a) {
       const AxisEffects& e = model.effects.axis[a];
       if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
     }
   }
 
-  if (!sink.on_sample(dyn.sample<kExact>(0.0, x, commands))) return SimulationStatus::stopped;
+  if (!sink.on_sample(dyn.sample<kLayout>(0.0, x, commands))) return SimulationStatus::stopped;
 
   const std::vector<double> knots = command_knots(commands, dyn, options.duration_s);
   std::size_t next_knot = 0;
@@ -307,13 +311,13 @@ SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
     RateSegment seg[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn.delayed_segment(commands, a, t_mid);
     const auto derivative = [&](double ts, const State& xs, State& dxs) {
-      dyn.derivative<kExact>(ts, xs, seg, dxs);
+      dyn.derivative<kLayout>(ts, xs, seg, dxs);
     };
     const int n_steps = std::max(1, static_cast<int>(std::ceil((t_stop - t) / h_nominal - 1e-6)));
     const double h = (t_stop - t) / n_steps;
     for (int i = 0; i < n_steps; ++i) {
       detail::rk4_step(derivative, t + i * h, h, x);
-      if constexpr (!kExact) dyn.constrain(x);
+      if constexpr (kLayout == StateLayout::full) dyn.constrain(x);
     }
     t = t_stop;
     if (!all_finite(x)) return SimulationStatus::diverged;
@@ -322,7 +326,7 @@ SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
       ++next_knot;
       continue;
     }
-    if (!sink.on_sample(dyn.sample<kExact>(t, x, commands))) return SimulationStatus::stopped;
+    if (!sink.on_sample(dyn.sample<kLayout>(t, x, commands))) return SimulationStatus::stopped;
     ++k;
   }
   return SimulationStatus::completed;
@@ -332,8 +336,9 @@ SimulationStatus integrate(const CraneModel& model, const JointCommands& command
                            const StartConfiguration& start, const SimulationOptions& options,
                            SampleSink& sink) {
   const RunDynamics dyn(model, start);
-  return dyn.exact_drive() ? integrate<true>(dyn, model, commands, start, options, sink)
-                           : integrate<false>(dyn, model, commands, start, options, sink);
+  return dyn.no_drive_effects()
+             ? integrate<StateLayout::compact>(dyn, model, commands, start, options, sink)
+             : integrate<StateLayout::full>(dyn, model, commands, start, options, sink);
 }
 
 }  // namespace
