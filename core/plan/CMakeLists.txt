@@ -6,5 +6,6 @@ swingfree_core_room(plan
     src/metrics.cpp
     src/plan_evaluation.cpp
     src/plan_encoding.cpp
+    src/shaped_search.cpp
     src/optimizer.cpp
-  LINKS swingfree::sim)
+  LINKS swingfree::sim Eigen3::Eigen)

@@ -7,6 +7,7 @@ swingfree_core_room(sim
     src/servo.cpp
     src/rate_profile.cpp
     src/bang_coast_bang.cpp
+    src/shaped_step.cpp
     src/payload.cpp
     src/simulator.cpp
     src/sensor_stage.cpp

@@ -10,10 +10,27 @@
 
 namespace swingfree {
 
+const char* basis_name(Basis basis) {
+  switch (basis) {
+    case Basis::bang_coast_bang: return "bang_coast_bang";
+    case Basis::shaped_step: return "shaped_step";
+  }
+  return "?";
+}
+
+RateProfile AxisManeuver::to_rate_profile() const {
+  return basis == Basis::shaped_step ? shaped.to_rate_profile() : profile.to_rate_profile();
+}
+
+Basis plan_basis(const ManeuverRequest& r) {
+  if (r.basis) return *r.basis;
+  return r.objective == Objective::residual ? Basis::bang_coast_bang : Basis::shaped_step;
+}
+
 double ManeuverPlan::duration_s() const {
   double end = 0.0;
   for (const AxisManeuver& a : axis) {
-    if (a.active) end = std::max(end, a.profile.tf_s);
+    if (a.active) end = std::max(end, a.tf_s());
   }
   return end;
 }
@@ -21,7 +38,7 @@ double ManeuverPlan::duration_s() const {
 JointCommands ManeuverPlan::commands() const {
   JointCommands c;
   for (int a = 0; a < kAxisCount; ++a) {
-    if (axis[a].active) c.axis[a] = axis[a].profile.to_rate_profile();
+    if (axis[a].active) c.axis[a] = axis[a].to_rate_profile();
   }
   return c;
 }
@@ -33,6 +50,10 @@ double joint_value(const StartConfiguration& c, Axis a) {
     case Axis::hoist: return c.cable_m;
   }
   return 0.0;
+}
+
+double requested_distance(const ManeuverRequest& r, Axis a) {
+  return joint_value(r.end, a) - joint_value(r.start, a);
 }
 
 bool axis_moves(const ManeuverRequest& r, Axis a) {
@@ -86,20 +107,37 @@ double speed_limit(const ManeuverRequest& r, Axis a, double distance) {
 double kinematic_lower_bound_s(const ManeuverRequest& r) {
   double bound = 0.0;
   for (Axis a : kAxes) {
-    const double d = joint_value(r.end, a) - joint_value(r.start, a);
+    const double d = requested_distance(r, a);
     if (d != 0.0) bound = std::max(bound, std::abs(d) / speed_limit(r, a, d));
   }
   return bound;
 }
 
-double swing_free_reference_bound_s(const ManeuverRequest& r) {
+double longest_period_s(const ManeuverRequest& r) {
+  return pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
+}
+
+double duration_yardstick_s(const ManeuverRequest& r) {
+  const double fraction = r.saturation == Saturation::avoid ? kLinearRangeFraction : 1.0;
   double travel = 0.0;
   for (Axis a : kAxes) {
-    const double d = joint_value(r.end, a) - joint_value(r.start, a);
+    const double d = requested_distance(r, a);
+    if (d != 0.0) travel = std::max(travel, std::abs(d) / (fraction * saturated_speed(r.model, a, d)));
+  }
+  const double period = longest_period_s(r);
+  return std::max(travel + 0.75 * period, 1.25 * period);
+}
+
+double time_horizon_s(const ManeuverRequest& r) {
+  if (r.max_duration_s) return *r.max_duration_s;
+  const double kinematic = kinematic_lower_bound_s(r);
+  double travel = kinematic;
+  for (Axis a : kAxes) {
+    const double d = requested_distance(r, a);
     if (d != 0.0) travel = std::max(travel, std::abs(d) / saturated_speed(r.model, a, d));
   }
-  const double cable = std::max(r.start.cable_m, r.end.cable_m);
-  return travel + 0.5 * pendulum_period_s(r.model.geometry, cable);
+  const double horizon = std::min(travel + 6.0 * longest_period_s(r), kMaxTimeHorizon_s);
+  return std::max(horizon, kinematic);
 }
 
 std::vector<RequestIssue> validate(const ManeuverRequest& r) {
@@ -118,7 +156,7 @@ std::vector<RequestIssue> validate(const ManeuverRequest& r) {
   bool speeds_ok = true;
   if (configurations_ok) {
     for (Axis a : kAxes) {
-      const double d = joint_value(r.end, a) - joint_value(r.start, a);
+      const double d = requested_distance(r, a);
       const double v = speed_limit(r, a, d);
       if (d != 0.0 && !(v > 0.0)) {
         speeds_ok = false;
@@ -129,17 +167,25 @@ std::vector<RequestIssue> validate(const ManeuverRequest& r) {
     }
   }
 
-  if (!std::isfinite(r.max_duration_s) || !(r.max_duration_s > 0.0)) {
-    out.push_back({"options.max_duration", format("must be a positive number of seconds, got %g",
-                                                  r.max_duration_s)});
+  if (r.max_duration_s && (!std::isfinite(*r.max_duration_s) || !(*r.max_duration_s > 0.0) ||
+                           *r.max_duration_s > kMaxTimeHorizon_s)) {
+    out.push_back({"options.max_duration", format("must lie in (0, %g] s, got %g",
+                                                  kMaxTimeHorizon_s, *r.max_duration_s)});
   } else if (configurations_ok && speeds_ok) {
     const double bound = kinematic_lower_bound_s(r);
-    if (r.max_duration_s < bound) {
+    if (bound > kMaxTimeHorizon_s) {
+      out.push_back({"end", format("the slowest axis needs %.3f s at its speed limit, beyond the "
+                                   "%g s a maneuver may last",
+                                   bound, kMaxTimeHorizon_s)});
+    } else if (r.max_duration_s && *r.max_duration_s < bound) {
       out.push_back({"options.max_duration",
                      format("%.3f s is below %.3f s, the time the slowest axis needs at its "
                             "speed limit: no maneuver exists",
-                            r.max_duration_s, bound)});
+                            *r.max_duration_s, bound)});
     }
+  }
+  if (r.objective == Objective::residual && plan_basis(r) != Basis::bang_coast_bang) {
+    out.push_back({"options.basis", "the residual objective plans in bang_coast_bang only"});
   }
   if (!std::isfinite(r.residual_tolerance_pct) || !(r.residual_tolerance_pct > 0.0)) {
     out.push_back({"options.residual_tolerance_pct",

@@ -115,7 +115,8 @@ bool MetricsSink::on_sample(const Sample& s) {
     m_.residual_amplitude_radial_rad = std::max(m_.residual_amplitude_radial_rad, std::abs(e2));
     // Settling: within tolerance of the peaks (final once t > tf) and of every target.
     const double allowed = spec_.residual_tolerance_pct / 100.0 *
-                           std::max(m_.peak_swing_tangential_rad, m_.peak_swing_radial_rad);
+                           std::max({m_.peak_swing_tangential_rad, m_.peak_swing_radial_rad,
+                                     kResidualReferenceFloor_rad});
     bool settled = std::abs(e1) <= allowed && std::abs(e2) <= allowed;
     for (int a = 0; a < kAxisCount; ++a) {
       const double error = std::abs(s.joint[a] - spec_.target[a]);
@@ -169,6 +170,10 @@ ManeuverMetrics MetricsSink::result() const {
       fraction_pct(out.residual_amplitude_tangential_rad, out.peak_swing_tangential_rad);
   out.residual_fraction_radial_pct =
       fraction_pct(out.residual_amplitude_radial_rad, out.peak_swing_radial_rad);
+  out.residual_of_peak_pct =
+      100.0 * std::max(out.residual_amplitude_tangential_rad, out.residual_amplitude_radial_rad) /
+      std::max({out.peak_swing_tangential_rad, out.peak_swing_radial_rad,
+                kResidualReferenceFloor_rad});
   out.settle_time_s = settle_candidate_s_;
   return out;
 }

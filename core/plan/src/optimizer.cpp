@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "shaped_search.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/sim/nlopt_local.hpp"
 
@@ -85,7 +86,6 @@ class Search {
     evaluations_since_feasible_ = 0;
   }
   double time_limit_s() const { return time_limit_s_; }
-  bool found_feasible() const { return found_feasible_; }
   // Whether the best feasible plan also meets the tolerances on the full residual window: one
   // more simulation, counted as an evaluation, when trials are screened on a shorter one.
   bool confirm_best_feasible() {
@@ -114,13 +114,20 @@ class Search {
     const ManeuverPlan plan = encoding_.decode(x, time_limit_s_);
     const double c = r_.objective == Objective::residual ? residual_cost(plan)
                                                          : constraint_cost(plan, x);
+    count_evaluation();
+    return c;
+  }
+
+  // Counts one simulation of a plan and reports progress; false once the search must end
+  // (cancelled or out of budget).
+  bool count_evaluation() {
     ++evaluations_;
     if (progress_) {
       const double fraction =
           std::min(1.0, static_cast<double>(evaluations_) / settings_.max_evaluations);
       if (!progress_(fraction, evaluations_)) cancelled_ = true;
     }
-    return c;
+    return !cancelled_ && !budget_spent();
   }
 
   detail::LocalOutcome polish(const std::vector<double>& x0, int max_evaluations) {
@@ -157,7 +164,10 @@ class Search {
 
   // Sum of squared constraint ratios of one run (residual fractions over their tolerance, joint
   // errors held from one period after tf to the window end over theirs), and the largest ratio.
-  // Both only grow while the run streams past tf.
+  // Both only grow while the run streams past tf. Each swing component counts against its own
+  // peak: stricter than the tolerance (which refers to the larger peak), so a plan feasible here
+  // is feasible there, and BOBYQA's models of two separate ratios led it to feasible plans where
+  // the single larger-peak ratio did not (no start polished into feasibility on the paper case).
   void add_constraint_ratios(const ManeuverMetrics& m, double* sum, double* worst_ratio) const {
     const double tol[kAxisCount] = {r_.position_tolerance_rad, r_.position_tolerance_rad,
                                     r_.cable_tolerance_m};
@@ -275,7 +285,7 @@ std::vector<Candidate> rank_start_points(Search& search, const ManeuverRequest& 
 // Residual objective: polish the best starts, keep the lowest Γ.
 Candidate minimize_residual(Search& search, const ManeuverRequest& r,
                             const OptimizerSettings& settings, std::string* stop_reason) {
-  search.set_time_limit(r.max_duration_s);
+  search.set_time_limit(time_horizon_s(r));
   std::vector<Candidate> starts = rank_start_points(search, r, settings);
   Candidate best = starts.front();
   nlopt_result best_status = NLOPT_SUCCESS;
@@ -283,7 +293,7 @@ Candidate minimize_residual(Search& search, const ManeuverRequest& r,
   for (int i = 0; i < polished && !search.must_stop(); ++i) {
     const detail::LocalOutcome out = search.polish(starts[i].x, settings.local_max_evaluations);
     if (out.cost < best.cost) {
-      best = {out.x, out.cost, r.max_duration_s};
+      best = {out.x, out.cost, time_horizon_s(r)};
       best_status = out.status;
     }
   }
@@ -328,7 +338,7 @@ Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSet
   Candidate current = at_own_duration(search, from, current_duration);
   Candidate previous;
   const double floor_s = kinematic_lower_bound_s(r);
-  double step = 0.05 * r.max_duration_s;
+  double step = 0.05 * time_horizon_s(r);
   search.set_screen_periods(settings.min_time_screen_periods);
   search.set_stop_after_feasible(settings.step_evaluations_after_feasible);
   while (step >= settings.min_time_resolution_s && !search.cancelled() && !search.budget_spent()) {
@@ -355,14 +365,14 @@ Candidate run_chain(Search& search, const ManeuverRequest& r, const OptimizerSet
   return current;
 }
 
-// min_time objective: polish the best start points at max_duration, in rank order, until
-// `min_time_chains` of them met the tolerances (at most polished_starts per chain), run a
-// continuation chain from each and keep the shortest result. The first chain does not depend on
-// the others, so more chains never give a longer maneuver.
-Candidate minimize_time(Search& search, const ManeuverRequest& r,
-                        const OptimizerSettings& settings, bool* feasible,
-                        std::string* stop_reason) {
-  search.set_time_limit(r.max_duration_s);
+// min_time over bang-coast-bang plans: polish the best start points at the time horizon, in
+// rank order, until `min_time_chains` of them met the tolerances (at most polished_starts per
+// chain), run a continuation chain from each and keep the shortest result. The first chain does
+// not depend on the others, so more chains never give a longer maneuver.
+bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
+                                   const OptimizerSettings& settings, ManeuverPlan* plan,
+                                   std::string* stop_reason) {
+  search.set_time_limit(time_horizon_s(r));
   const std::vector<Candidate> starts = rank_start_points(search, r, settings);
   const int chains = std::max(1, settings.min_time_chains);
   const int tried = std::min<int>(settings.polished_starts * chains, static_cast<int>(starts.size()));
@@ -371,7 +381,7 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
   int chains_run = 0;
   for (int i = 0; i < tried && chains_run < chains && !search.cancelled() && !search.budget_spent();
        ++i) {
-    search.set_time_limit(r.max_duration_s);
+    search.set_time_limit(time_horizon_s(r));
     search.forget_feasible();
     search.polish(starts[i].x, settings.local_max_evaluations);
     if (!search.confirm_best_feasible()) continue;
@@ -385,11 +395,10 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
     ++chains_run;
   }
   if (chains_run == 0) {
-    *feasible = false;
-    *stop_reason = "no plan within max_duration met the tolerances";
-    return starts.front();
+    *stop_reason = "no bang-coast-bang plan within the time horizon met the tolerances";
+    *plan = search.encoding().decode(starts.front().x.data(), starts.front().time_limit_s);
+    return false;
   }
-  *feasible = true;
   char buf[160];
   if (search.budget_spent()) {
     std::snprintf(buf, sizeof buf, "evaluation budget of %d reached", settings.max_evaluations);
@@ -398,7 +407,27 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
                   chains_run, settings.min_time_resolution_s);
   }
   *stop_reason = buf;
-  return best;
+  *plan = search.encoding().decode(best.x.data(), best.time_limit_s);
+  return true;
+}
+
+// min_time in the request's basis: shaped speed steps (a few dozen simulations) or the
+// bang-coast-bang continuation.
+ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
+                           const OptimizerSettings& settings, SolverInfo* info) {
+  if (plan_basis(r) == Basis::shaped_step) {
+    const detail::ShapedSearchOutcome shaped =
+        detail::shaped_min_time(r, [&search] { return search.count_evaluation(); });
+    info->global_algorithm = "zero-vibration shaped speed steps";
+    info->local_algorithm = "damped Gauss-Newton on the residual swing";
+    info->stop_reason = shaped.stop_reason;
+    return shaped.plan;
+  }
+  ManeuverPlan plan;
+  info->global_algorithm = "paper seeds + Halton start set";
+  info->local_algorithm = nlopt_algorithm_to_string(kLocalAlgorithm);
+  minimize_time_bang_coast_bang(search, r, settings, &plan, &info->stop_reason);
+  return plan;
 }
 
 }  // namespace
@@ -406,13 +435,13 @@ Candidate minimize_time(Search& search, const ManeuverRequest& r,
 std::vector<ManeuverPlan> paper_seed_plans(const ManeuverRequest& r) {
   std::vector<ManeuverPlan> plans;
   for (const PaperColumn& col : kPaperColumns) {
-    const double scale = r.max_duration_s / std::max(col.slew[2], col.luff[2]);
+    const double scale = time_horizon_s(r) / std::max(col.slew[2], col.luff[2]);
     ManeuverPlan plan;
     for (int i = 0; i < kAxisCount; ++i) {
       const Axis a = static_cast<Axis>(i);
       AxisManeuver& m = plan.axis[i];
       m.active = axis_moves(r, a);
-      m.requested_distance = joint_value(r.end, a) - joint_value(r.start, a);
+      m.requested_distance = requested_distance(r, a);
       if (!m.active) continue;
       const double* p = a == Axis::slew ? col.slew : col.luff;  // the hoist borrows the luff's
       m.profile = BangCoastBang{scale * p[0], scale * p[1], scale * p[2],
@@ -434,16 +463,14 @@ ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progre
   const auto t0 = std::chrono::steady_clock::now();
   Search search(r, progress, settings);
   ManeuverResult result;
-  result.solver.global_algorithm = "paper seeds + Halton start set";
-  result.solver.local_algorithm = nlopt_algorithm_to_string(kLocalAlgorithm);
-
-  const Candidate best =
-      r.objective == Objective::residual
-          ? minimize_residual(search, r, settings, &result.solver.stop_reason)
-          : minimize_time(search, r, settings, &result.solver.feasible,
-                          &result.solver.stop_reason);
-
-  result.plan = search.encoding().decode(best.x.data(), best.time_limit_s);
+  if (r.objective == Objective::residual) {
+    result.solver.global_algorithm = "paper seeds + Halton start set";
+    result.solver.local_algorithm = nlopt_algorithm_to_string(kLocalAlgorithm);
+    const Candidate best = minimize_residual(search, r, settings, &result.solver.stop_reason);
+    result.plan = search.encoding().decode(best.x.data(), best.time_limit_s);
+  } else {
+    result.plan = minimize_time(search, r, settings, &result.solver);
+  }
   result.duration_s = result.plan.duration_s();
   result.metrics_model = evaluate_plan(r, result.plan, r.model);
   CraneModel servo = r.model;
@@ -459,6 +486,21 @@ ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progre
       s.worst_residual_cost_rad_s = std::max(s.worst_residual_cost_rad_s, m.residual_cost_rad_s);
     }
     result.robust = s;
+  }
+  if (r.objective == Objective::min_time) {
+    for (double cable : design_cable_lengths(r)) {
+      for (std::string& v : tolerance_violations(
+               r, evaluate_plan_at_cable(r, result.plan, r.model, cable), cable)) {
+        result.solver.violations.push_back(std::move(v));
+      }
+    }
+    if (result.duration_s > time_horizon_s(r) * (1.0 + 1e-12)) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "duration: %.3f s > %s %.3f s", result.duration_s,
+                    r.max_duration_s ? "max_duration" : "the time horizon", time_horizon_s(r));
+      result.solver.violations.emplace_back(buf);
+    }
+    result.solver.feasible = result.solver.violations.empty();
   }
   result.commands = sample_commands(result.plan, r.sample_hz);
   result.solver.evaluations = search.evaluations();

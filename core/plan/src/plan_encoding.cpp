@@ -37,7 +37,7 @@ PlanEncoding::PlanEncoding(const ManeuverRequest& r, bool free_distance)
     AxisCoding& c = coding_[i];
     c.active = axis_moves(r, a);
     if (!c.active) continue;
-    c.requested = joint_value(r.end, a) - joint_value(r.start, a);
+    c.requested = requested_distance(r, a);
     c.speed_limit = speed_limit(r, a, c.requested);
     c.peak_rate_limit = r.saturation == Saturation::avoid ? c.speed_limit
                                                           : std::numeric_limits<double>::infinity();

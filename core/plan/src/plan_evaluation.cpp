@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree {
 
@@ -11,15 +15,55 @@ ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverP
   StartConfiguration start = r.start, end = r.end;
   start.cable_m = start_cable_m;
   end.cable_m = r.end.cable_m + (start_cable_m - r.start.cable_m);
-  const MetricsSpec spec =
+  MetricsSpec spec =
       make_metrics_spec(model, plan.duration_s(), end, r.residual_tolerance_pct,
                         r.position_tolerance_rad, r.cable_tolerance_m, window_periods);
+  // Joints hold their targets from one slowest swing period after tf on.
+  spec.hold_from_s =
+      spec.command_end_s +
+      pendulum_period_s(model.geometry, std::max(start.cable_m, end.cable_m));
   return evaluate_maneuver(model, plan.commands(), start, spec, r.sample_hz, stop);
 }
 
 ManeuverMetrics evaluate_plan(const ManeuverRequest& r, const ManeuverPlan& plan,
                               const CraneModel& model) {
   return evaluate_plan_at_cable(r, plan, model, r.start.cable_m);
+}
+
+std::vector<std::string> tolerance_violations(const ManeuverRequest& r, const ManeuverMetrics& m,
+                                              double start_cable_m) {
+  std::vector<std::string> out;
+  char where[64] = "";
+  if (r.robust_cable_m) std::snprintf(where, sizeof where, " (start cable %.3f m)", start_cable_m);
+  char buf[200];
+  if (!m.completed) {
+    std::snprintf(buf, sizeof buf, "simulation%s: did not complete the residual window", where);
+    out.emplace_back(buf);
+    return out;
+  }
+  if (!(m.residual_of_peak_pct <= r.residual_tolerance_pct)) {
+    std::snprintf(buf, sizeof buf, "residual_swing%s: %.3g %% of the swing peak > %g %%", where,
+                  m.residual_of_peak_pct, r.residual_tolerance_pct);
+    out.emplace_back(buf);
+  }
+  for (int a = 0; a < kAxisCount; ++a) {
+    const bool hoist = a == static_cast<int>(Axis::hoist);
+    const double tol = hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
+    const double to_user = hoist ? 1.0 : rad_to_deg(1.0);
+    const char* unit = hoist ? "m" : "deg";
+    const char* name = axis_name(static_cast<Axis>(a));
+    if (!(m.held_joint_error[a] <= tol)) {
+      std::snprintf(buf, sizeof buf, "held_joint_error.%s%s: %.3g %s > %g %s", name, where,
+                    m.held_joint_error[a] * to_user, unit, tol * to_user, unit);
+      out.emplace_back(buf);
+    }
+    if (!(std::abs(m.final_joint_error[a]) <= tol)) {
+      std::snprintf(buf, sizeof buf, "final_joint_error.%s%s: %.3g %s > %g %s", name, where,
+                    m.final_joint_error[a] * to_user, unit, tol * to_user, unit);
+      out.emplace_back(buf);
+    }
+  }
+  return out;
 }
 
 std::vector<double> design_cable_lengths(const ManeuverRequest& r) {

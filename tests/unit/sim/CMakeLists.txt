@@ -2,6 +2,7 @@
 # drive-chain, payload and sensor effects in the simulator.
 add_executable(sim_tests
   rate_profile_test.cpp
+  shaped_step_test.cpp
   pendulum_test.cpp
   constraint_reference_test.cpp
   servo_test.cpp

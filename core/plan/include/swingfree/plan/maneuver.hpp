@@ -1,5 +1,6 @@
 // A maneuver request (move the crane from one joint configuration to another, swing-free) and the
-// plan that answers it: one bang-coast-bang command per moving axis. SI units and radians.
+// plan that answers it: one command per moving axis, a bang-coast-bang profile (the seed paper's
+// basis) or a shaped speed step. SI units and radians.
 #pragma once
 
 #include <array>
@@ -10,6 +11,7 @@
 #include "swingfree/sim/crane_model.hpp"
 #include "swingfree/sim/rate_profile.hpp"
 #include "swingfree/sim/request_issue.hpp"
+#include "swingfree/sim/shaped_step.hpp"
 #include "swingfree/sim/simulator.hpp"
 #include "swingfree/sim/units.hpp"
 
@@ -18,7 +20,7 @@ namespace swingfree {
 // What the optimizer minimizes.
 enum class Objective {
   residual,  // the seed paper's: the residual cost Γ, with every axis' tf <= max_duration
-  min_time,  // the duration, subject to residual fraction and final joint error tolerances
+  min_time,  // the duration, subject to the residual swing and held joint error tolerances
 };
 
 // Whether commanded rates may drive the servos into saturation.
@@ -39,14 +41,29 @@ struct CableInterval {
   double hi_m{0.0};
 };
 
+// The command families of a plan's axis.
+enum class Basis {
+  bang_coast_bang,  // the seed paper's: one acceleration pulse, coast, one deceleration pulse
+  shaped_step,      // a speed step with two-step rise and fall (shaped_step.hpp)
+};
+const char* basis_name(Basis basis);
+
+// Longest time horizon a request may have, s: bounds the work one request can cause.
+inline constexpr double kMaxTimeHorizon_s = 60.0;
+
 struct ManeuverRequest {
   StartConfiguration start{};  // measured joints at rest at t = 0
   StartConfiguration end{};    // where the joints must end
   CraneModel model{paper_servo_model()};  // the model the optimizer simulates
-  Objective objective{Objective::residual};
+  Objective objective{Objective::min_time};
   Saturation saturation{Saturation::allowed};
-  double max_duration_s{4.7};          // bound on every axis' command end tf
-  double residual_tolerance_pct{1.0};  // residual swing fraction allowed (min_time, settle time)
+  // The command family; without it the objective's own (plan_basis()).
+  std::optional<Basis> basis{};
+  // Bound on every axis' command end tf; without it the optimizer picks time_horizon_s().
+  std::optional<double> max_duration_s{};
+  // Residual swing allowed, in % of the larger swing peak during the maneuver (at least 1 deg:
+  // below that the allowance stays at this percentage of 1 deg). min_time and settle time.
+  double residual_tolerance_pct{1.0};
   double position_tolerance_rad{deg_to_rad(0.1)};  // final slew/luff error allowed
   double cable_tolerance_m{0.002};                 // final cable-length error allowed
   // Robust option: optimize the worst case over cable lengths lo, mid and hi. The start cable
@@ -55,12 +72,20 @@ struct ManeuverRequest {
   double sample_hz{100.0};  // rate of the metrics' samples and of the reported command history
 };
 
-// One axis of a plan. `profile.distance` is the commanded distance, which may differ from the
-// requested one (end - start) so that a servo joint ends where asked.
+// One axis of a plan. The commanded distance (profile.distance or shaped.distance) may differ
+// from the requested one (end - start) so that a servo joint ends where asked.
 struct AxisManeuver {
   bool active{false};  // false: the axis gets no command
-  BangCoastBang profile{};
+  Basis basis{Basis::bang_coast_bang};
+  BangCoastBang profile{};  // with Basis::bang_coast_bang
+  ShapedStep shaped{};      // with Basis::shaped_step
   double requested_distance{0.0};  // rad (slew, luff) or m (hoist)
+
+  double tf_s() const { return basis == Basis::shaped_step ? shaped.tf_s() : profile.tf_s; }
+  double commanded_distance() const {
+    return basis == Basis::shaped_step ? shaped.distance : profile.distance;
+  }
+  RateProfile to_rate_profile() const;
 };
 
 struct ManeuverPlan {
@@ -73,8 +98,14 @@ struct ManeuverPlan {
   JointCommands commands() const;
 };
 
+// The basis a request is planned in: the one asked for, else bang-coast-bang for the residual
+// objective (the seed paper's problem) and shaped steps for min_time.
+Basis plan_basis(const ManeuverRequest& r);
+
 // Joint value of an axis in a configuration: rad (slew, luff) or m (hoist).
 double joint_value(const StartConfiguration& c, Axis a);
+// What the request moves an axis by: end - start (rad or m).
+double requested_distance(const ManeuverRequest& r, Axis a);
 // Whether the request moves an axis: end differs from start.
 bool axis_moves(const ManeuverRequest& r, Axis a);
 
@@ -86,9 +117,19 @@ double speed_limit(const ManeuverRequest& r, Axis a, double distance);
 // The shortest duration any plan can have: max over moving axes of |distance| / speed_limit.
 double kinematic_lower_bound_s(const ManeuverRequest& r);
 
-// The issue's reference bound for swing-free maneuvers: max over moving axes of |distance| /
-// saturated speed + half a pendulum period (at the longer of the start and end cable lengths).
-double swing_free_reference_bound_s(const ManeuverRequest& r);
+// Pendulum period at the longest cable length of the maneuver, s: the slowest swing.
+double longest_period_s(const ManeuverRequest& r);
+
+// The yardstick of a swing-free maneuver's duration (docs/optimizer.md): with D the slowest
+// axis' travel at its speed limit in its direction (the linear-range speed under
+// Saturation::avoid) and T = longest_period_s(), max(D + 0.75 T, 1.25 T). A speed step shaped
+// by the zero-vibration shaper takes D + T/2 on the linear pendulum.
+double duration_yardstick_s(const ManeuverRequest& r);
+
+// The bound on every tf: max_duration when given, else the slowest axis at its speed limit plus
+// six longest periods (room for the servos' creep), at most kMaxTimeHorizon_s (and never below
+// the kinematic bound).
+double time_horizon_s(const ManeuverRequest& r);
 
 // Every problem with a request; empty when it can be optimized.
 std::vector<RequestIssue> validate(const ManeuverRequest& r);

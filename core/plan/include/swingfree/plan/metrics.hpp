@@ -25,6 +25,10 @@ struct MetricsSpec {
 // Length of the residual window of seed eq 12, in pendulum periods at the end cable length.
 inline constexpr double kResidualWindowPeriods = 4.0;
 
+// Smallest swing peak a residual tolerance in % refers to: a maneuver that hardly swings (a
+// 1 deg move) may leave tolerance% of 1 deg, not of its own tiny peak.
+inline constexpr double kResidualReferenceFloor_rad = 0.017453292519943295;  // 1 deg
+
 // The residual window for commands ending at command_end_s, at the end cable length:
 // window_periods long (seed eq 12: kResidualWindowPeriods; a search may screen on fewer).
 MetricsSpec make_metrics_spec(const CraneModel& model, double command_end_s,
@@ -45,6 +49,9 @@ struct ManeuverMetrics {
   // Residual amplitude / peak during the maneuver, in % (0 when both are 0).
   double residual_fraction_tangential_pct{0.0};
   double residual_fraction_radial_pct{0.0};
+  // The larger residual amplitude over the larger swing peak (at least
+  // kResidualReferenceFloor_rad), in %: what the residual tolerance bounds.
+  double residual_of_peak_pct{0.0};
   // Measured minus requested joint at the window end: rad, rad, m.
   std::array<double, kAxisCount> final_joint_error{};
   // Largest |measured - requested| over the samples in [hold_from, window end]: a joint that
@@ -57,7 +64,8 @@ struct ManeuverMetrics {
   // servo would saturate).
   std::array<bool, kAxisCount> saturated{};
   // The first sample time after tf from which, until the window end, both swing components stay
-  // within residual_tolerance_pct of the larger of the two peaks and every joint within its
+  // within residual_tolerance_pct of the larger of the two peaks (at least
+  // kResidualReferenceFloor_rad) and every joint within its
   // tolerance; NaN when that never happens inside the window. The larger peak, because a
   // component that hardly swung (the radial one of a pure slew) would otherwise never settle.
   // Never before tf: a maneuver is not done while it is still commanded.

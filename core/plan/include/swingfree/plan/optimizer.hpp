@@ -1,7 +1,9 @@
-// The maneuver optimizer: bang-coast-bang parameters per axis chosen with the crane simulation in
-// the loop (NLopt). Deterministic: a fixed start set (the seed paper's Tables 4 and 6 and a
-// Halton sequence) and derivative-free local polish, no random numbers. Reentrant: no globals,
-// so worker threads may each run one. Method and figures: docs/optimizer.md.
+// The maneuver optimizer, with the crane simulation in the loop. `residual`: bang-coast-bang
+// parameters per axis (the seed paper's problem) from a fixed start set (its Tables 4 and 6 and
+// a Halton sequence) polished by NLopt's BOBYQA. `min_time`: shaped speed steps solved for zero
+// residual swing and held joints, fastest coast speed first; the bang-coast-bang continuation
+// where they miss. Deterministic (no random numbers) and reentrant (no globals), so worker
+// threads may each run one. Method and figures: docs/optimizer.md.
 #pragma once
 
 #include <functional>
@@ -17,7 +19,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/4";
+inline constexpr const char* kSolverVersion = "swingfree-opt/5";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -53,6 +55,9 @@ struct SolverInfo {
   int evaluations{0};            // simulated cost evaluations (robust: one per cable set)
   double wall_time_s{0.0};
   bool feasible{true};  // min_time: the tolerances were met; residual: always true
+  // min_time: each tolerance the plan misses, in words with values in user units
+  // (tolerance_violations()); empty when feasible.
+  std::vector<std::string> violations;
   bool cancelled{false};
 };
 

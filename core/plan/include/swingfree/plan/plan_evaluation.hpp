@@ -2,6 +2,7 @@
 // lengths, and its command history on a sample grid.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "swingfree/plan/maneuver.hpp"
@@ -21,6 +22,14 @@ ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverP
 // Metrics of the plan flown on `model` from the request's start, at the request's cable lengths.
 ManeuverMetrics evaluate_plan(const ManeuverRequest& r, const ManeuverPlan& plan,
                               const CraneModel& model);
+
+// The min_time tolerances that metrics of a run at start cable length start_cable_m miss, one
+// sentence each naming the quantity, its value and its tolerance in user units, e.g.
+// "held_joint_error.slew: 0.142 deg > 0.1 deg". The residual swing is bounded relative to the
+// larger swing peak (ManeuverMetrics::residual_of_peak_pct), every joint's held and final error
+// by its tolerance. Empty: the run meets them all.
+std::vector<std::string> tolerance_violations(const ManeuverRequest& r, const ManeuverMetrics& m,
+                                              double start_cable_m);
 
 // The start cable lengths a request is optimized over: lo, mid and hi of its robust interval, or
 // just the start cable length.

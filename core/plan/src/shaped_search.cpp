@@ -1,0 +1,414 @@
+#include "shaped_search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <Eigen/Dense>  // IWYU pragma: keep
+
+#include "swingfree/plan/metrics.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/plan/plan_encoding.hpp"
+#include "swingfree/plan/plan_evaluation.hpp"
+
+namespace swingfree::detail {
+
+namespace {
+
+// Coast speeds tried, as fractions of the speed limit (or of a short move's own speed), fastest
+// first; the first that meets the tolerances wins. Below 1: the servo keeps voltage headroom
+// for its integral path; slower: the joints' position loops leave less creep after tf.
+constexpr double kSpeedFractions[] = {0.97, 0.93, 0.88, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3};
+// The solve stops once every constraint ratio is at most this: margin for a crane that is not
+// exactly the model.
+constexpr double kTargetRatio = 0.4;
+constexpr int kMaxIterations = 14;
+// Forward-difference step, in unknown scales.
+constexpr double kDifferenceStep = 0.01;
+// Unknowns per moving axis: first level, first step length, last level, last step length,
+// commanded distance, coast speed as a fraction of the largest one (at most 1); then one hold
+// after the last axis' fall.
+constexpr int kPerAxis = 6;
+// Shortest ramp of a level change, s; at least two command samples, so the sampled history
+// (linear between samples) flies the same profile.
+constexpr double kMinRamp_s = 0.04;
+// Residual row of the coast speed fraction u per axis: kSpeedPull (1 - u), in tolerance units.
+constexpr double kSpeedPull = 0.3;
+// Residual row of the hold h: kHoldPull h / T, T the longest period.
+constexpr double kHoldPull = 0.3;
+// Slowest coast speed the solve may choose, as a fraction of the largest one.
+constexpr double kMinSpeedFraction = 0.3;
+
+// Residual swing is sampled at this many points per period over kSampledPeriods after tf.
+constexpr int kSamplesPerPeriod = 8;
+constexpr int kSampledPeriods = 2;
+constexpr int kSwingSamples = kSamplesPerPeriod * kSampledPeriods;
+constexpr double kFirstSample_s = 0.02;
+
+// A run's view of what the solve drives to zero: the swing (from rest) at kSwingSamples points
+// after tf, and the joints at the start of the hold window and at the window end.
+struct Flight {
+  ManeuverMetrics metrics;
+  std::array<double, 2 * kSwingSamples> swing{};  // tangential, radial per point (rad)
+  std::array<double, kAxisCount> joint_at_hold{};
+  std::array<double, kAxisCount> joint_at_end{};
+};
+
+// Streams a run into its metrics and the swing samples (linear between run samples).
+class FlightSink final : public SampleSink {
+ public:
+  FlightSink(const CraneModel& model, const JointCommands& commands,
+             const StartConfiguration& start, const MetricsSpec& spec, double end_period_s)
+      : model_(model), metrics_(model, commands, start, spec), spec_(spec),
+        step_s_(end_period_s / kSamplesPerPeriod) {}
+  bool on_sample(const Sample& s) override {
+    const bool more = metrics_.on_sample(s);
+    const SwingState rest = rest_swing(model_.geometry, model_.effects, s.joint[0]);
+    const double e1 = s.swing_tangential_rad - rest.tangential_rad;
+    const double e2 = s.swing_radial_rad - rest.radial_rad;
+    while (next_ < kSwingSamples && have_prev_ && sample_time(next_) <= s.t_s) {
+      const double t = sample_time(next_);
+      const double f = s.t_s > prev_t_ ? (t - prev_t_) / (s.t_s - prev_t_) : 1.0;
+      flight_.swing[2 * next_] = prev_e1_ + f * (e1 - prev_e1_);
+      flight_.swing[2 * next_ + 1] = prev_e2_ + f * (e2 - prev_e2_);
+      ++next_;
+    }
+    have_prev_ = true;
+    prev_t_ = s.t_s;
+    prev_e1_ = e1;
+    prev_e2_ = e2;
+    if (!have_hold_ && s.t_s >= spec_.hold_from_s) {
+      have_hold_ = true;
+      for (int a = 0; a < kAxisCount; ++a) flight_.joint_at_hold[a] = s.joint[a];
+    }
+    for (int a = 0; a < kAxisCount; ++a) flight_.joint_at_end[a] = s.joint[a];
+    return more;
+  }
+  Flight result() {
+    flight_.metrics = metrics_.result();
+    return flight_;
+  }
+
+ private:
+  // The first point just after tf: the servos' creep right after the command's end leaves its
+  // largest swing there.
+  double sample_time(int k) const { return spec_.command_end_s + kFirstSample_s + k * step_s_; }
+
+  const CraneModel& model_;
+  MetricsSink metrics_;
+  MetricsSpec spec_;
+  double step_s_;
+  int next_{0};
+  bool have_prev_{false};
+  double prev_t_{0.0}, prev_e1_{0.0}, prev_e2_{0.0};
+  bool have_hold_{false};
+  Flight flight_{};
+};
+
+struct AxisSetup {
+  bool active{false};
+  double requested{0.0};     // end - start
+  double speed_limit{0.0};   // joint units per s
+  double tolerance{0.0};     // joint tolerance
+  double distance_scale{0.0};
+};
+
+AxisSetup axis_setup(const ManeuverRequest& r, Axis a) {
+  AxisSetup s;
+  s.requested = requested_distance(r, a);
+  s.active = s.requested != 0.0;
+  if (!s.active) return s;
+  s.speed_limit = speed_limit(r, a, s.requested);
+  if (!std::isfinite(s.speed_limit)) {
+    // Ideal actuators with saturation allowed: the servo's saturated speed still bounds what a
+    // real crane can do.
+    ManeuverRequest servo = r;
+    servo.model.actuators.model = ActuatorModel::servo;
+    s.speed_limit = speed_limit(servo, a, s.requested);
+  }
+  s.tolerance = a == Axis::hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
+  s.distance_scale = s.tolerance;
+  return s;
+}
+
+class ShapedSolve {
+ public:
+  ShapedSolve(const ManeuverRequest& r, const std::function<bool()>& count_evaluation)
+      : r_(r), count_(count_evaluation), cables_(design_cable_lengths(r)) {
+    ramp_s_ = std::max(kMinRamp_s, 2.0 / r.sample_hz);
+    for (int i = 0; i < kAxisCount; ++i) {
+      axes_[i] = axis_setup(r, static_cast<Axis>(i));
+      if (axes_[i].active) active_.push_back(i);
+    }
+  }
+
+  // Tries the coast speeds fastest first within the time horizon; the first feasible plan wins.
+  ShapedSearchOutcome run() {
+    ShapedSearchOutcome out;
+    double best_ratio = kInfeasible;
+    const double horizon = time_horizon_s(r_);
+    for (double fraction : kSpeedFractions) {
+      std::vector<double> x = seed(fraction);
+      double ratio = kInfeasible;
+      if (!solve(x, fraction, &ratio)) {
+        out.stop_reason = "cancelled or evaluation budget reached";
+        break;
+      }
+      const ManeuverPlan plan = plan_at(x, fraction);
+      const bool in_time = plan.duration_s() <= horizon;
+      if (out.plan.duration_s() == 0.0 || (in_time && ratio < best_ratio)) {
+        best_ratio = ratio;
+        out.plan = plan;
+      }
+      if (ratio <= 1.0 && in_time) {
+        out.feasible = true;
+        out.plan = plan;
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "shaped steps at %.0f %% of the speed limit; worst tolerance ratio %.2f",
+                      100.0 * fraction, ratio);
+        out.stop_reason = buf;
+        return out;
+      }
+      if (!in_time) break;  // slower coasts only take longer
+    }
+    if (out.stop_reason.empty()) out.stop_reason = "no shaped plan met the tolerances";
+    return out;
+  }
+
+ private:
+  static constexpr double kInfeasible = 1e9;
+
+  // Cable length at time t of a plan whose hoist moves at its speed limit (seed timing only).
+  double cable_at(double t_s, double hoist_end_s) const {
+    const double d = r_.end.cable_m - r_.start.cable_m;
+    if (d == 0.0 || hoist_end_s <= 0.0) return r_.start.cable_m;
+    return r_.start.cable_m + d * std::clamp(t_s / hoist_end_s, 0.0, 1.0);
+  }
+
+  // Speed steps shaped for the linear pendulum: both levels 1/2, each half a period at the cable
+  // length the swing has then; commanded distance with the dead-zone shortfall.
+  std::vector<double> seed(double fraction) const {
+    const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
+    const double hoist_end =
+        hoist.active ? std::abs(hoist.requested) / (fraction * hoist.speed_limit) : 0.0;
+    std::vector<double> x;
+    for (int i : active_) {
+      const AxisSetup& s = axes_[i];
+      const double travel = std::abs(s.requested) / (fraction * s.speed_limit);
+      const double first = 0.5 * pendulum_period_s(r_.model.geometry, cable_at(0.0, hoist_end));
+      const double last =
+          0.5 * pendulum_period_s(r_.model.geometry, cable_at(travel + first, hoist_end));
+      const double shortfall = dead_zone_shortfall(r_, static_cast<Axis>(i), s.requested);
+      x.insert(x.end(), {0.5, first, 0.5, last, s.requested + shortfall, 1.0});
+    }
+    x.push_back(0.0);  // hold
+    return x;
+  }
+
+  // The plan of unknowns x: the coast speed is fraction of the limit, lowered for short moves so
+  // that the coast lasts at least a ramp.
+  ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const {
+    ManeuverPlan plan;
+    for (int i = 0; i < kAxisCount; ++i) {
+      plan.axis[i].active = axes_[i].active;
+      plan.axis[i].requested_distance = axes_[i].requested;
+    }
+    for (std::size_t k = 0; k < active_.size(); ++k) {
+      const int i = active_[k];
+      const double* p = x.data() + kPerAxis * k;
+      ShapedStep s;
+      s.ramp_s = ramp_s_;
+      s.first_level = std::clamp(p[0], 0.0, 1.5);
+      s.first_s = std::max(p[1], ramp_s_);
+      s.last_level = std::clamp(p[2], 0.0, 1.5);
+      s.last_s = std::max(p[3], ramp_s_);
+      s.distance = p[4];
+      const double fit = std::abs(s.distance) /
+                         (s.first_level * s.first_s + s.last_level * s.last_s + ramp_s_);
+      s.speed = fraction * std::clamp(p[5], kMinSpeedFraction, 1.0) * std::min(axes_[i].speed_limit, fit);
+      plan.axis[i].basis = Basis::shaped_step;
+      plan.axis[i].shaped = s;
+    }
+    // The hold follows the axis that ends last.
+    int last = active_.front();
+    for (int i : active_) {
+      if (plan.axis[i].shaped.tf_s() > plan.axis[last].shaped.tf_s()) last = i;
+    }
+    plan.axis[last].shaped.hold_s = std::max(0.0, x.back());
+    return plan;
+  }
+
+  double unknown_scale(std::size_t j) const {
+    if (j == kPerAxis * active_.size()) return 0.05 * longest_period_s(r_);  // hold
+    const int slot = static_cast<int>(j % kPerAxis);
+    if (slot == 4) return axes_[active_[j / kPerAxis]].distance_scale;
+    if (slot == 0 || slot == 2 || slot == 5) return 0.05;
+    return 0.02 * longest_period_s(r_);
+  }
+
+  Flight fly(const ManeuverPlan& plan, double cable_m) const {
+    StartConfiguration start = r_.start, end = r_.end;
+    start.cable_m = cable_m;
+    end.cable_m = r_.end.cable_m + (cable_m - r_.start.cable_m);
+    MetricsSpec spec = make_metrics_spec(r_.model, plan.duration_s(), end,
+                                         r_.residual_tolerance_pct, r_.position_tolerance_rad,
+                                         r_.cable_tolerance_m);
+    spec.hold_from_s = spec.command_end_s + pendulum_period_s(r_.model.geometry,
+                                                              std::max(start.cable_m, end.cable_m));
+    const JointCommands commands = plan.commands();
+    FlightSink sink(r_.model, commands, start, spec,
+                    pendulum_period_s(r_.model.geometry, end.cable_m));
+    SimulationOptions options;
+    options.sample_hz = r_.sample_hz;
+    options.duration_s = spec.window_end_s + 1.0 / r_.sample_hz;
+    simulate(r_.model, commands, start, options, sink);
+    return sink.result();
+  }
+
+  // Residuals in tolerance units over the design cable lengths (the swing samples after tf over
+  // the allowed residual amplitude, the joints' mid-hold error over their tolerance, and the
+  // pull towards the fastest coast) and the worst constraint ratio of the real metrics. False
+  // when the evaluation was refused.
+  bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
+                double* worst_ratio) {
+    const ManeuverPlan plan = plan_at(x, fraction);
+    const int axes = static_cast<int>(active_.size());
+    const int per_cable = 2 * kSwingSamples + 2 * axes;
+    residuals->resize(per_cable * static_cast<int>(cables_.size()) + axes + 1);
+    // Weak pulls towards the fastest coast and the shortest hold: among plans that meet the
+    // tolerances, the solve prefers the shorter.
+    for (int k = 0; k < axes; ++k) {
+      (*residuals)(residuals->size() - axes - 1 + k) = kSpeedPull * (1.0 - x[kPerAxis * k + 5]);
+    }
+    (*residuals)(residuals->size() - 1) = kHoldPull * std::max(0.0, x.back()) / longest_period_s(r_);
+    *worst_ratio = 0.0;
+    for (std::size_t c = 0; c < cables_.size(); ++c) {
+      if (!count_()) return false;
+      const Flight f = fly(plan, cables_[c]);
+      if (!f.metrics.completed) {
+        residuals->setConstant(kInfeasible);
+        *worst_ratio = kInfeasible;
+        return true;
+      }
+      if (swing_allowance_rad_[c] == 0.0) {
+        swing_allowance_rad_[c] =
+            r_.residual_tolerance_pct / 100.0 *
+            std::max({f.metrics.peak_swing_tangential_rad, f.metrics.peak_swing_radial_rad,
+                      kResidualReferenceFloor_rad});
+      }
+      const int base = per_cable * static_cast<int>(c);
+      for (int k = 0; k < 2 * kSwingSamples; ++k) {
+        (*residuals)(base + k) = f.swing[k] / swing_allowance_rad_[c];
+      }
+      const double target_shift = cables_[c] - r_.start.cable_m;
+      for (std::size_t k = 0; k < active_.size(); ++k) {
+        const int i = active_[k];
+        const double target = joint_value(r_.end, static_cast<Axis>(i)) +
+                              (i == static_cast<int>(Axis::hoist) ? target_shift : 0.0);
+        const double mid = 0.5 * (f.joint_at_hold[i] + f.joint_at_end[i]) - target;
+        // The joint must hold: centred on its target, and not creeping across the window (the
+        // servos' position loops move a joint left behind its command long after tf).
+        const double creep = 0.5 * (f.joint_at_end[i] - f.joint_at_hold[i]);
+        (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k)) = mid / axes_[i].tolerance;
+        (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k) + 1) =
+            creep / axes_[i].tolerance;
+      }
+      *worst_ratio = std::max(*worst_ratio, constraint_ratio(f.metrics));
+    }
+    return true;
+  }
+
+  double constraint_ratio(const ManeuverMetrics& m) const {
+    double q = m.residual_of_peak_pct / r_.residual_tolerance_pct;
+    const double tol[kAxisCount] = {r_.position_tolerance_rad, r_.position_tolerance_rad,
+                                    r_.cable_tolerance_m};
+    for (int a = 0; a < kAxisCount; ++a) {
+      q = std::max(q, std::max(m.held_joint_error[a], std::abs(m.final_joint_error[a])) / tol[a]);
+    }
+    return std::isfinite(q) ? q : kInfeasible;
+  }
+
+  // Forward-difference Jacobian in scaled unknowns.
+  bool jacobian(const std::vector<double>& x, double fraction, const Eigen::VectorXd& r0,
+                Eigen::MatrixXd* J) {
+    J->resize(r0.size(), static_cast<int>(x.size()));
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      // The speed fraction starts at its upper bound 1: differences look down from it.
+      const bool speed = j < kPerAxis * active_.size() && j % kPerAxis == 5;
+      const double h = (speed ? -kDifferenceStep : kDifferenceStep) * unknown_scale(j);
+      std::vector<double> xj = x;
+      xj[j] += h;
+      Eigen::VectorXd rj;
+      double ignored = 0.0;
+      if (!evaluate(xj, fraction, &rj, &ignored)) return false;
+      J->col(static_cast<int>(j)) = (rj - r0) / (h / unknown_scale(j));
+    }
+    return true;
+  }
+
+  // Damped Gauss-Newton (Levenberg-Marquardt) on the residuals with Broyden updates of the
+  // Jacobian between finite-difference ones. Leaves the best point in x and its worst ratio.
+  // False when an evaluation was refused.
+  bool solve(std::vector<double>& x, double fraction, double* best_ratio) {
+    swing_allowance_rad_.assign(cables_.size(), 0.0);
+    Eigen::VectorXd r;
+    double ratio = 0.0;
+    if (!evaluate(x, fraction, &r, &ratio)) return false;
+    *best_ratio = ratio;
+    Eigen::MatrixXd J;
+    bool fresh = false;
+    double damping = 1e-3;
+    for (int it = 0; it < kMaxIterations && *best_ratio > kTargetRatio; ++it) {
+      if (!fresh && J.size() == 0) {
+        if (!jacobian(x, fraction, r, &J)) return false;
+        fresh = true;
+      }
+      Eigen::MatrixXd normal = J.transpose() * J;
+      normal.diagonal() *= 1.0 + damping;
+      normal.diagonal().array() += 1e-12;
+      const Eigen::VectorXd step = -normal.ldlt().solve(J.transpose() * r);
+      std::vector<double> trial = x;
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        trial[j] += step(static_cast<int>(j)) * unknown_scale(j);
+      }
+      Eigen::VectorXd rt;
+      double trial_ratio = 0.0;
+      if (!evaluate(trial, fraction, &rt, &trial_ratio)) return false;
+      if (rt.squaredNorm() < r.squaredNorm()) {
+        // Broyden's rank-one update keeps the Jacobian consistent with the step just taken.
+        J += (rt - r - J * step) * step.transpose() / step.squaredNorm();
+        x = trial;
+        r = rt;
+        *best_ratio = trial_ratio;
+        damping = std::max(damping * 0.3, 1e-7);
+        fresh = false;
+      } else if (!fresh) {
+        J.resize(0, 0);  // a stale Jacobian misled the step: recompute it here
+      } else {
+        damping *= 10.0;
+        if (damping > 1e6) break;
+      }
+    }
+    return true;
+  }
+
+  const ManeuverRequest& r_;
+  const std::function<bool()>& count_;
+  std::vector<double> cables_;
+  std::array<AxisSetup, kAxisCount> axes_{};
+  std::vector<int> active_;
+  double ramp_s_{kMinRamp_s};
+  std::vector<double> swing_allowance_rad_;
+};
+
+}  // namespace
+
+ShapedSearchOutcome shaped_min_time(const ManeuverRequest& r,
+                                    const std::function<bool()>& count_evaluation) {
+  return ShapedSolve(r, count_evaluation).run();
+}
+
+}  // namespace swingfree::detail
