@@ -7,3 +7,7 @@ add_executable(bench
 )
 target_link_libraries(bench PRIVATE swingfree::sim swingfree::plan swingfree::diagnose
   benchmark::benchmark_main)
+
+# `workspace_sweep`: min_time over a seeded sample of the workspace (scripts/sweep.sh).
+add_executable(workspace_sweep workspace_sweep.cpp)
+target_link_libraries(workspace_sweep PRIVATE swingfree::plan)

@@ -24,10 +24,9 @@ using detail::NumberField;
 using detail::Range;
 using nlohmann::json;
 
-// Numeric options (the "saturation" choice and "robust_cable_length" are read separately).
-const std::array<NumberField<ManeuverRequest>, 5> kOptionFields = {{
-    {"max_duration", &ManeuverRequest::max_duration_s, 1.0,
-     Range{0.0, kMaxManeuverDuration_s, true, false}, "s"},
+// Numeric options ("max_duration", which may be left out, the "saturation" and "basis" choices
+// and "robust_cable_length" are read separately).
+const std::array<NumberField<ManeuverRequest>, 4> kOptionFields = {{
     {"residual_tolerance_pct", &ManeuverRequest::residual_tolerance_pct, 1.0, Range::positive(),
      "%"},
     {"position_tolerance_deg", &ManeuverRequest::position_tolerance_rad, deg_to_rad(1.0),
@@ -47,6 +46,8 @@ constexpr std::array<PathRename, 2> kCorePathRenames = {{
 }};
 
 constexpr const char* kSaturationKey = "saturation";
+constexpr const char* kBasisKey = "basis";
+constexpr const char* kMaxDurationKey = "max_duration";
 constexpr const char* kRobustKey = "robust_cable_length";
 
 // 12 significant digits absorb the rounding of unit conversions (deg <-> rad, per-degree gains),
@@ -99,6 +100,9 @@ Enum read_choice(const JsonObjectReader& reader, const char* key,
 
 constexpr std::array<const char*, 2> kObjectiveNames = {"residual", "min_time"};
 constexpr std::array<const char*, 2> kSaturationNames = {"allowed", "avoid"};
+constexpr std::array<const char*, 2> kBasisNames = {"bang_coast_bang", "shaped_step"};
+static_assert(static_cast<int>(Basis::bang_coast_bang) == 0 &&
+              static_cast<int>(Basis::shaped_step) == 1);
 static_assert(static_cast<int>(Objective::residual) == 0 &&
               static_cast<int>(Objective::min_time) == 1);
 static_assert(static_cast<int>(Saturation::allowed) == 0 &&
@@ -119,14 +123,37 @@ std::optional<CableInterval> read_robust(const JsonObjectReader& options) {
                        json_number((*value)[1], json_path(path, std::size_t{1}))};
 }
 
+// max_duration: seconds in (0, kMaxManeuverDuration_s], or null / absent for the optimizer's own
+// time horizon.
+std::optional<double> read_max_duration(const JsonObjectReader& options) {
+  const json* value = options.find(kMaxDurationKey);
+  if (value == nullptr || value->is_null()) return std::nullopt;
+  const std::string path = options.path_of(kMaxDurationKey);
+  const double v = json_number(*value, path);
+  if (!(v > 0.0 && v <= kMaxManeuverDuration_s)) {
+    char text[120];
+    std::snprintf(text, sizeof text, "must be in (0, %g] s or null, got %g",
+                  kMaxManeuverDuration_s, v);
+    throw InputError(error_code::out_of_range, text, path);
+  }
+  return v;
+}
+
 void read_options(const json& value, ManeuverRequest& r) {
   const std::span<const NumberField<ManeuverRequest>> fields(kOptionFields);
   std::vector<std::string> keys = detail::field_keys(fields);
   keys.emplace_back(kSaturationKey);
+  keys.emplace_back(kBasisKey);
+  keys.emplace_back(kMaxDurationKey);
   keys.emplace_back(kRobustKey);
   const JsonObjectReader options(value, "options", keys);
   detail::read_fields(options, fields, r);
   r.saturation = read_choice(options, kSaturationKey, kSaturationNames, r.saturation);
+  const json* basis = options.find(kBasisKey);
+  if (basis != nullptr && !basis->is_null()) {
+    r.basis = read_choice(options, kBasisKey, kBasisNames, Basis::bang_coast_bang);
+  }
+  r.max_duration_s = read_max_duration(options);
   r.robust_cable_m = read_robust(options);
 }
 
@@ -159,9 +186,11 @@ void throw_if_invalid(const ManeuverRequest& r) {
     message += (i == 1 ? " (also invalid: " : ", ") + wire_path(issues[i].field);
   }
   if (issues.size() > 1) message += ")";
-  // A choice that cannot work (nothing to move, a servo that cannot move its axis) is an
-  // invalid value; everything else validate() checks is a number out of its range.
-  const bool choice = first.field == "end" || first.field.rfind("model.", 0) == 0;
+  // A choice that cannot work (nothing to move, a basis the objective does not plan in, a servo
+  // that cannot move its axis) is an invalid value; everything else validate() checks is a
+  // number out of its range.
+  const bool choice = first.field == "end" || first.field == "options.basis" ||
+                      first.field.rfind("model.", 0) == 0;
   throw InputError(choice ? error_code::invalid_value : error_code::out_of_range, message,
                    wire_path(first.field));
 }
@@ -186,6 +215,10 @@ json maneuver_request_to_json(const ManeuverRequest& r) {
   detail::write_fields(std::span<const NumberField<ManeuverRequest>>(kOptionFields), r, options);
   round_numbers(options);
   options[kSaturationKey] = kSaturationNames[static_cast<int>(r.saturation)];
+  // The basis as planned: a request that leaves it out means the objective's own.
+  options[kBasisKey] = kBasisNames[static_cast<int>(plan_basis(r))];
+  options[kMaxDurationKey] =
+      r.max_duration_s ? json(round_significant(*r.max_duration_s)) : json(nullptr);
   options[kRobustKey] =
       r.robust_cable_m ? json::array({round_significant(r.robust_cable_m->lo_m),
                                       round_significant(r.robust_cable_m->hi_m)})

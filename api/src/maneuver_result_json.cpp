@@ -1,5 +1,6 @@
 #include "swingfree/api/maneuver_result_json.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -40,14 +41,31 @@ json per_axis(const std::array<double, kAxisCount>& core_values, const char* rat
 json axis_to_json(Axis a, const AxisManeuver& m) {
   if (!m.active) return nullptr;
   const char* unit = is_hoist(a) ? "_m" : "_deg";
-  const BangCoastBang& p = m.profile;
-  return {{"tp1_s", p.tp1_s},
-          {"tp2_s", p.tp2_s},
-          {"tf_s", p.tf_s},
-          {"coast_s", p.coast_s()},
-          {std::string("commanded_distance") + unit, to_user(a, p.distance)},
-          {std::string("requested_distance") + unit, to_user(a, m.requested_distance)},
-          {std::string("peak_rate") + unit + "_s", to_user(a, p.peak_rate())}};
+  json out;
+  if (m.basis == Basis::shaped_step) {
+    const ShapedStep& s = m.shaped;
+    out = {{"speed" + std::string(unit) + "_s", to_user(a, s.speed)},
+           {"first_level", s.first_level},
+           {"first_s", s.first_s},
+           {"last_level", s.last_level},
+           {"last_s", s.last_s},
+           {"ramp_s", s.ramp_s},
+           {"hold_s", s.hold_s},
+           {"tf_s", s.tf_s()},
+           {std::string("peak_rate") + unit + "_s",
+            to_user(a, s.speed * std::max({1.0, s.first_level, s.last_level}))}};
+  } else {
+    const BangCoastBang& p = m.profile;
+    out = {{"tp1_s", p.tp1_s},
+           {"tp2_s", p.tp2_s},
+           {"tf_s", p.tf_s},
+           {"coast_s", p.coast_s()},
+           {std::string("peak_rate") + unit + "_s", to_user(a, p.peak_rate())}};
+  }
+  out["basis"] = basis_name(m.basis);
+  out[std::string("commanded_distance") + unit] = to_user(a, m.commanded_distance());
+  out[std::string("requested_distance") + unit] = to_user(a, m.requested_distance);
+  return out;
 }
 
 json rates_to_json(Axis a, std::span<const double> core_rates) {
@@ -71,6 +89,7 @@ json solver_to_json(const SolverInfo& s) {
           {"evaluations", s.evaluations},
           {"wall_time_s", s.wall_time_s},
           {"feasible", s.feasible},
+          {"violations", s.violations},
           {"cancelled", s.cancelled}};
 }
 
@@ -111,6 +130,7 @@ json maneuver_result_to_json(const ManeuverRequest& request, const ManeuverResul
   for (Axis a : kAxes) axes[axis_name(a)] = axis_to_json(a, result.plan.of(a));
   return {{"request", maneuver_request_to_json(request)},
           {"duration_s", result.duration_s},
+          {"duration_yardstick_s", duration_yardstick_s(request)},
           {"axes", std::move(axes)},
           {"metrics",
            {{"model", maneuver_metrics_to_json(result.metrics_model)},

@@ -3,6 +3,7 @@
 // Ctrl-C or SIGTERM cancels and writes nothing.
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli_args.hpp"
 #include "cli_io.hpp"
@@ -18,12 +19,17 @@ namespace swingfree::cli {
 
 namespace {
 
+// A deterministic answer that misses its tolerances: distinct from bad input (2) and errors (1).
+constexpr int kInfeasibleExitCode = 3;
+
 const CommandSpec& optimize_spec() {
   static const CommandSpec spec{
       "optimize",
-      "Optimize a swing-free maneuver (bang-coast-bang commands per axis, the crane simulation\n"
-      "in the loop) and write the result JSON: basis parameters, duration, metrics on the\n"
-      "optimization model and on the servo model, command history, solver info.",
+      "Optimize a swing-free maneuver (per axis a shaped speed step or a bang-coast-bang\n"
+      "command, the crane simulation in the loop) and write the result JSON: basis parameters,\n"
+      "duration, metrics on the optimization model and on the servo model, command history,\n"
+      "solver info. min_time (the default) finds the shortest plan that meets the tolerances;\n"
+      "without options.max_duration the time horizon follows from the request.",
       {
           {"request", "FILE",
            "request JSON: start, end (slew deg, luff deg, hoist m), model, objective "
@@ -36,7 +42,9 @@ const CommandSpec& optimize_spec() {
       },
       "Progress goes to stderr. Ctrl-C (or SIGTERM) cancels within milliseconds and writes\n"
       "nothing (exit code 130). Exit codes: 0 ok, 2 bad input (the message names the\n"
-      "field), 1 internal error.\n\n"
+      "field), 3 no plan met the tolerances (the result is still written, with\n"
+      "solver.feasible false and the missed tolerances in solver.violations), 1 internal\n"
+      "error.\n\n"
       "Example:\n"
       "  swingfree optimize --request examples/paper_request.json --out maneuver.json \\\n"
       "      --commands-csv cmd.csv\n"};
@@ -50,9 +58,13 @@ void print_summary(const ManeuverResult& res) {
                "(tangential / radial); %d evaluations in %.2f s (%s)\n",
                res.duration_s, s.residual_fraction_tangential_pct, s.residual_fraction_radial_pct,
                res.solver.evaluations, res.solver.wall_time_s, res.solver.stop_reason.c_str());
+  for (const std::string& v : res.solver.violations) {
+    std::fprintf(stderr, "optimize: tolerance missed: %s\n", v.c_str());
+  }
   if (!res.solver.feasible) {
-    std::fprintf(stderr, "optimize: warning: no plan met the tolerances; the result is the best "
-                         "one found\n");
+    std::fprintf(stderr, "optimize: no plan met the tolerances; the result written is the best "
+                         "one found (exit code %d)\n",
+                 kInfeasibleExitCode);
   }
 }
 
@@ -96,7 +108,7 @@ int run_optimize(std::span<const std::string> argv) {
     });
   }
   print_summary(result);
-  return 0;
+  return result.solver.feasible ? 0 : kInfeasibleExitCode;
 }
 
 }  // namespace swingfree::cli

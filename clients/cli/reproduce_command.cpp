@@ -189,7 +189,7 @@ std::string differences(const std::vector<CaseOutcome>& outcomes) {
   }
   int at_bound = 0;
   for (const CaseOutcome& o : outcomes) {
-    at_bound += o.request.max_duration_s - o.result.duration_s < kAtBound_s ? 1 : 0;
+    at_bound += time_horizon_s(o.request) - o.result.duration_s < kAtBound_s ? 1 : 0;
   }
   out << "- **Durations.** The paper does not state its time bounds. A longer maneuver swings "
          "less, so the residual objective tends to use the whole bound ("
@@ -243,7 +243,7 @@ json summary_json(const std::vector<CaseOutcome>& outcomes) {
     cases.push_back({{"id", o.spec->id},
                      {"title", o.spec->title},
                      {"figure", figure_file(o)},
-                     {"max_duration_s", o.request.max_duration_s},
+                     {"max_duration_s", time_horizon_s(o.request)},
                      {"duration_s", o.result.duration_s},
                      {"axes", result["axes"]},
                      {"metrics_servo", result["metrics"]["servo"]},

@@ -2,6 +2,7 @@
 #include <charconv>
 
 #include "route_handlers.hpp"
+#include "swingfree/server/diagnosis_jobs.hpp"
 
 namespace swingfree::server::http {
 
@@ -17,6 +18,21 @@ std::int64_t job_id_param(const httplib::Request& req) {
   return id;
 }
 
+// A finished maneuver job says whether its plan met the tolerances (the optimizer's
+// solver.feasible and solver.violations), so a client polling the job learns it without
+// fetching the maneuver.
+void add_feasibility(const Services& s, const storage::JobRecord& job, nlohmann::json& out) {
+  using nlohmann::json;
+  if (job.state != storage::JobState::done || is_diagnosis_request_text(job.request)) return;
+  const auto maneuver = s.store.find_maneuver(job.key);
+  if (!maneuver) return;
+  const json result = json::parse(maneuver->result, nullptr, /*allow_exceptions=*/false);
+  const json* solver = result.is_object() && result.contains("solver") ? &result["solver"] : nullptr;
+  if (solver == nullptr || !solver->contains("feasible")) return;
+  out["feasible"] = (*solver)["feasible"];
+  out["violations"] = solver->value("violations", json::array());
+}
+
 }  // namespace
 
 Handler get_job(const Services& s) {
@@ -24,7 +40,9 @@ Handler get_job(const Services& s) {
     const std::int64_t id = job_id_param(req);
     const auto job = s.store.find_job(id);
     if (!job) throw HttpError(404, "not_found", "no job with id " + std::to_string(id), "id");
-    res.set_content(job_json(*job).dump(), kJson);
+    nlohmann::json out = job_json(*job);
+    add_feasibility(s, *job, out);
+    res.set_content(out.dump(), kJson);
   };
 }
 

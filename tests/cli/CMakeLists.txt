@@ -7,7 +7,7 @@ foreach(scenario help preset model_file negative_start bcb reproduce bad_csv bad
 endforeach()
 
 # `swingfree optimize`: result JSON, command CSV replayed by simulate, determinism, SIGINT, errors.
-foreach(scenario help commands_csv deterministic cancel bad_request)
+foreach(scenario help commands_csv deterministic cancel infeasible bad_request)
   add_test(NAME cli.optimize.${scenario}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_test.sh ${scenario} $<TARGET_FILE:swingfree>
                    ${PROJECT_SOURCE_DIR}/examples)

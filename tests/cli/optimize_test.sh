@@ -90,6 +90,23 @@ case $scenario in
     [[ -z $(ls) || $(ls) == $'slow.json\nstderr.txt' ]] || fail "files left: $(ls)"
     ;;
 
+  infeasible)
+    # A 180 deg slew: the slew servo cannot hold its joint within 0.1 deg in time (its integral
+    # path winds up beyond the dead-zone band). Exit code 3 names the missed tolerance and the
+    # result is still written, saying so.
+    echo '{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}}' \
+      >req.json
+    rc=0
+    "$swingfree" optimize --request req.json --out out.json 2>stderr.txt || rc=$?
+    [[ $rc -eq 3 ]] || fail "exit code $rc for an infeasible plan (want 3); stderr: $(cat stderr.txt)"
+    grep -q 'tolerance missed: held_joint_error.slew' stderr.txt || fail "no violation: $(cat stderr.txt)"
+    [[ $(jq '.solver.feasible' out.json) == false ]] || fail "result says feasible"
+    jq -e '.solver.violations | map(startswith("held_joint_error.slew")) | any' out.json >/dev/null ||
+      fail "result lists no slew violation"
+    jq -e '.metrics.model.held_joint_error.slew_deg > 0.1' out.json >/dev/null ||
+      fail "metrics do not show the held slew error"
+    ;;
+
   bad_request)
     req() { echo "$1" >req.json; }
     base='"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}'

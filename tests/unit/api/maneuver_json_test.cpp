@@ -103,9 +103,14 @@ TEST(ManeuverRequestJson, SamePhysicsGivesByteIdenticalCanonicalForm) {
   // Every default spelled out, integers as floats, keys in another order.
   same.push_back(json::parse(R"({"options": {"sample_hz": 100.0, "robust_cable_length": null,
       "cable_tolerance_m": 0.002, "position_tolerance_deg": 0.1, "residual_tolerance_pct": 1,
-      "max_duration": 4.7, "saturation": "allowed"}, "objective": "residual",
+      "max_duration": null, "basis": "shaped_step", "saturation": "allowed"},
+      "objective": "min_time",
       "end": {"hoist": 1, "luff": 35.0, "slew": 40.0}, "start": {"luff": 65.0, "slew": 0.0,
       "hoist": 1.0}})"));
+  // The objective's own basis asked for by null.
+  json null_basis = paper_body();
+  null_basis["options"] = {{"basis", nullptr}};
+  same.push_back(null_basis);
   // Below the quantization grid: 0.01 deg and 1 mm.
   json jitter = paper_body();
   jitter["start"] = {{"slew", 0.0049}, {"luff", 64.9951}, {"hoist", 1.0004}};
@@ -127,6 +132,7 @@ TEST(ManeuverRequestJson, EveryParameterChangeChangesTheCanonicalForm) {
   for (const auto& [key, value] :
        std::vector<std::pair<std::string, json>>{{"saturation", "avoid"},
                                                  {"max_duration", 4.71},
+                                                 {"basis", "bang_coast_bang"},
                                                  {"residual_tolerance_pct", 1.01},
                                                  {"position_tolerance_deg", 0.11},
                                                  {"cable_tolerance_m", 0.0021},
@@ -137,7 +143,7 @@ TEST(ManeuverRequestJson, EveryParameterChangeChangesTheCanonicalForm) {
     changed.push_back(b);
   }
   json objective = paper_body();
-  objective["objective"] = "min_time";
+  objective["objective"] = "residual";
   changed.push_back(objective);
   // Every number of the resolved model, nudged by one part in a million (zeros by 1e-3).
   const json model = model_to_json(paper_servo_model());
@@ -276,6 +282,8 @@ TEST(ManeuverRequestJson, CoreValidationBecomesAFieldError) {
 TEST(ManeuverResultJson, CarriesPlanMetricsCommandsAndSolverInUserUnits) {
   json body = paper_body();
   body["model"] = "paper-ideal";
+  body["objective"] = "residual";
+  body["options"] = {{"max_duration", 4.7}};
   const ManeuverRequest r = parse_maneuver_request(body);
   OptimizerSettings quick;
   quick.global_samples = 4;
@@ -326,6 +334,45 @@ TEST(ManeuverResultJson, CarriesPlanMetricsCommandsAndSolverInUserUnits) {
   EXPECT_EQ(j["solver"]["version"], kSolverVersion);
   EXPECT_EQ(j["solver"]["evaluations"].get<int>(), res.solver.evaluations);
   EXPECT_FALSE(j["solver"]["stop_reason"].get<std::string>().empty());
+}
+
+TEST(ManeuverResultJson, ShapedStepsCarryTheirLevelsFeasibilityAndYardstick) {
+  // Default options: min_time over shaped steps, the optimizer's own time horizon.
+  const ManeuverRequest r = parse_maneuver_request(paper_body());
+  EXPECT_FALSE(r.max_duration_s.has_value());
+  const ManeuverResult res = optimize(r);
+  const json j = maneuver_result_to_json(r, res);
+  EXPECT_TRUE(j["request"]["options"]["max_duration"].is_null());
+  EXPECT_EQ(j["request"]["options"]["basis"], "shaped_step");
+  const json& slew = j["axes"]["slew"];
+  const ShapedStep& s = res.plan.of(Axis::slew).shaped;
+  EXPECT_EQ(slew["basis"], "shaped_step");
+  EXPECT_NEAR(slew["speed_deg_s"].get<double>(), rad_to_deg(s.speed), 1e-9);
+  EXPECT_EQ(slew["first_level"].get<double>(), s.first_level);
+  EXPECT_EQ(slew["last_s"].get<double>(), s.last_s);
+  EXPECT_EQ(slew["tf_s"].get<double>(), s.tf_s());
+  EXPECT_NEAR(slew["commanded_distance_deg"].get<double>(), rad_to_deg(s.distance), 1e-9);
+  EXPECT_EQ(slew["requested_distance_deg"].get<double>(), 40.0);
+  EXPECT_EQ(j["solver"]["feasible"], res.solver.feasible);
+  EXPECT_TRUE(j["solver"]["violations"].is_array());
+  EXPECT_EQ(j["solver"]["violations"].size(), res.solver.violations.size());
+  EXPECT_NEAR(j["duration_yardstick_s"].get<double>(), duration_yardstick_s(r), 1e-12);
+}
+
+TEST(ManeuverRequestJson, MaxDurationMayBeNullOrAbsentButNotOutOfRange) {
+  json b = paper_body();
+  b["options"] = {{"max_duration", nullptr}};
+  EXPECT_FALSE(parse_maneuver_request(b).max_duration_s.has_value());
+  b["options"] = {{"max_duration", 61}};
+  EXPECT_INPUT_ERROR(parse_maneuver_request(b), code::out_of_range, "options.max_duration",
+                     "must be in (0, 60] s or null, got 61");
+  b["options"] = {{"basis", "zero_vibration"}};
+  EXPECT_INPUT_ERROR(parse_maneuver_request(b), code::invalid_value, "options.basis",
+                     "must be one of \"bang_coast_bang\", \"shaped_step\"");
+  b["options"] = {{"basis", "shaped_step"}};
+  b["objective"] = "residual";
+  EXPECT_INPUT_ERROR(parse_maneuver_request(b), code::invalid_value, "options.basis",
+                     "bang_coast_bang only");
 }
 
 TEST(ManeuverResultJson, HoistStaysInMetresAndTheRobustWorstCaseIsReported) {

@@ -7,6 +7,7 @@ add_executable(plan_tests
   min_time_test.cpp
   robust_test.cpp
   solver_behaviour_test.cpp
+  workspace_test.cpp
 )
 target_link_libraries(plan_tests PRIVATE swingfree::plan GTest::gtest_main)
 gtest_discover_tests(plan_tests DISCOVERY_TIMEOUT 60)

@@ -26,6 +26,7 @@ double residual_spectrum(const BangCoastBang& b, double omega) {
 TEST(KnownOptimum, SmallSlewOnALinearPendulumEndsSwingFree) {
   ManeuverRequest r;
   r.model = paper_ideal_model();
+  r.objective = Objective::residual;
   r.start = {0.0, deg_to_rad(45.0), 1.0};
   r.end = {deg_to_rad(2.0), deg_to_rad(45.0), 1.0};
   const double period = pendulum_period_s(r.model.geometry, 1.0);

@@ -1,5 +1,5 @@
-// The seed paper's test maneuver (slew 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) as a request,
-// shared by the optimizer tests.
+// The seed paper's test maneuver (slew 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) as a request
+// of the paper's own problem (residual objective, bang-coast-bang), shared by the optimizer tests.
 #pragma once
 
 #include "swingfree/plan/maneuver.hpp"
@@ -12,6 +12,7 @@ inline ManeuverRequest paper_case(const CraneModel& model, Saturation saturation
   r.start = {0.0, deg_to_rad(65.0), 1.0};
   r.end = {deg_to_rad(40.0), deg_to_rad(35.0), 1.0};
   r.model = model;
+  r.objective = Objective::residual;
   r.saturation = saturation;
   r.max_duration_s = max_duration_s;
   return r;

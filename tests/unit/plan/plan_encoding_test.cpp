@@ -69,7 +69,7 @@ TEST(PlanEncoding, EveryBoxPointIsAValidPlan) {
     std::vector<double> x(12);
     for (int k = 0; k < kPoints; ++k) {
       for (double& v : x) v = k == 0 ? 0.0 : (k == 1 ? 1.0 : u(rng));  // corners too
-      check_plan(r, enc, enc.decode(x.data(), r.max_duration_s), r.max_duration_s);
+      check_plan(r, enc, enc.decode(x.data(), time_horizon_s(r)), time_horizon_s(r));
     }
   }
 }

@@ -38,7 +38,7 @@ TEST(Solver, ReportsItsAlgorithmsAndCommands) {
     return true;
   });
   EXPECT_EQ(res.solver.evaluations, calls);
-  EXPECT_EQ(res.solver.version, std::string("swingfree-opt/4"));
+  EXPECT_EQ(res.solver.version, std::string(kSolverVersion));
   EXPECT_EQ(res.solver.local_algorithm, "LN_BOBYQA");
   EXPECT_FALSE(res.solver.stop_reason.empty());
   EXPECT_FALSE(res.solver.cancelled);

@@ -3,7 +3,8 @@
 // (deg, m, s, %):
 //   {"start": {"slew": deg, "luff": deg, "hoist": m}, "end": {...},
 //    "model": "paper-servo" | {model JSON}, "objective": "residual" | "min_time",
-//    "options": {"saturation": "allowed" | "avoid", "max_duration": s,
+//    "options": {"saturation": "allowed" | "avoid", "max_duration": s | null,
+//                "basis": "bang_coast_bang" | "shaped_step" | null,
 //                "residual_tolerance_pct": %, "position_tolerance_deg": deg,
 //                "cable_tolerance_m": m, "robust_cable_length": [lo_m, hi_m] | null,
 //                "sample_hz": Hz}}
@@ -20,7 +21,7 @@
 namespace swingfree::api {
 
 // Longest max_duration a request may ask for, s: bounds the work one request can cause.
-inline constexpr double kMaxManeuverDuration_s = 60.0;
+inline constexpr double kMaxManeuverDuration_s = kMaxTimeHorizon_s;
 
 // The canonical request of a JSON body: every field checked (unknown keys, types, ranges; model
 // errors under "model."), start and end quantized to 0.01 deg and 1 mm, every number of the

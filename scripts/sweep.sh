@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds `workspace_sweep` in Release and prints the min_time workspace sweep table of
+# docs/optimizer.md (one line per maneuver goes to stderr).
+#
+#   scripts/sweep.sh [COUNT [SEED]]     (defaults 200 and 1)
+#
+# Environment: BUILD_DIR (default build-bench).
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build-bench}"
+
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSWINGFREE_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build "$build_dir" --target workspace_sweep -j2 >/dev/null
+
+"$build_dir/bench/workspace_sweep" "${1:-200}" "${2:-1}"
