@@ -68,7 +68,7 @@ class CartesianPayload {
     }
   }
 
-  // Swing angles of the cable at time t, with design.md's definitions.
+  // Swing angles of the cable at time t, as docs/conventions.md defines them.
   std::array<double, 2> swing_rad(double t) const {
     const Vector3d u = (r_ - tip(t).r).normalized();
     const double slew = bcb_motion(m_.slew, m_.start.slew_rad, t).position;

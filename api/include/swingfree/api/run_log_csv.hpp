@@ -1,4 +1,4 @@
-// Run-log CSV (docs/cli.md, design.md): one row per sample with the columns
+// Run-log CSV (docs/conventions.md, docs/cli.md): one row per sample with the columns
 //   t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate,slew,luff,hoist,swing_tangential,swing_radial
 // in s, deg/s, deg/s, m/s, deg, deg, m, deg, deg. A command file is the first four columns;
 // commanded rates are linearly interpolated between rows and zero after the last.

@@ -22,8 +22,8 @@ struct SimulateResponse {
 };
 
 // Validates (api::InputError naming the field, or the CSV line and column) and runs. The answer
-// is the run log as CSV (design.md's nine columns) when csv, else JSON with one array per column
-// plus "status" (completed or diverged).
+// is the run log as CSV (the nine run-log columns of docs/conventions.md) when csv, else JSON
+// with one array per column plus "status" (completed or diverged).
 SimulateResponse simulate_endpoint(const nlohmann::json& body, bool csv);
 
 }  // namespace swingfree::server
