@@ -87,7 +87,7 @@ nlohmann::json drive_to_json(const Effects& effects) {
     nlohmann::json fields = nlohmann::json::object();
     for (const auto& f : drive_fields(axis)) {
       const double v = effects.of(axis).*f.member;
-      if (v != exact.*f.member) fields[f.key] = v / f.si_per_user;
+      if (v != exact.*f.member) fields[f.key] = user_value(v, f.scale);
     }
     if (!fields.empty()) out[axis_name(axis)] = std::move(fields);
   }

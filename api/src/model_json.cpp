@@ -16,6 +16,7 @@ namespace {
 
 using detail::NumberField;
 using detail::Range;
+using detail::Scale;
 using nlohmann::json;
 
 const std::array<NumberField<CraneGeometry>, 5> kGeometryFields = {{
@@ -26,8 +27,9 @@ const std::array<NumberField<CraneGeometry>, 5> kGeometryFields = {{
     {"gravity", &CraneGeometry::gravity_mps2, 1.0, Range::positive(), "m/s^2"},
 }};
 
-// Gains per motor degree at the edge, per motor radian in the core.
-constexpr double kPerDeg = 1.0 / deg_to_rad(1.0);
+// Gains per motor degree at the edge, per motor radian in the core: divided by one degree in rad,
+// as the core's presets convert Table 2.
+constexpr Scale kPerDeg = Scale::per(deg_to_rad(1.0));
 
 const std::array<NumberField<ServoParams>, 10> kServoFields = {{
     {"kf", &ServoParams::kf_V_s_per_rad, kPerDeg, Range::non_negative(), "V/(deg/s)"},

@@ -30,14 +30,41 @@ struct Range {
   std::string describe() const;  // e.g. "> 0" or "in (-90, 90)"
 };
 
+// How a user value becomes the core's: multiplied by the factor of its unit (deg -> rad: pi/180),
+// or, for a quantity per user unit (V/deg -> V/rad), divided by it. Dividing is how the core's
+// presets convert the seed paper's per-degree gains, so a gain read from JSON has the very bits
+// of the preset that lists the same decimal.
+class Scale {
+ public:
+  // Implicit, so that a field table's plain factor (1.0, deg_to_rad(1.0)) is a Scale.
+  constexpr Scale(double factor) : factor_(factor) {}
+  static constexpr Scale per(double factor) { return Scale(factor, true); }
+
+  double to_si(double user) const { return per_ ? user / factor_ : user * factor_; }
+  double to_user(double si) const { return per_ ? si * factor_ : si / factor_; }
+
+ private:
+  constexpr Scale(double factor, bool per) : factor_(factor), per_(per) {}
+  double factor_;
+  bool per_{false};
+};
+
 template <class Struct>
 struct NumberField {
   const char* key;
   double Struct::*member;
-  double si_per_user;  // core value = user value * si_per_user
-  Range range;         // in user units
-  const char* unit;    // the user unit, for messages ("" for none)
+  Scale scale;        // user unit -> core unit
+  Range range;        // in user units
+  const char* unit;   // the user unit, for messages ("" for none)
 };
+
+// The user value to write for the core value `si`: the shortest decimal that `scale.to_si` maps
+// back onto `si` exactly. A value read from JSON therefore reads back to the same bits, and one
+// typed with up to 15 significant digits (a preset's Table 2 decimal) is written as typed (two
+// such decimals are further apart than the few doubles that convert to one core value). A core
+// value that no user value converts to (one computed in core units) gets the nearest user value,
+// which reads back within a unit in the last place.
+double user_value(double si, const Scale& scale);
 
 // A number for messages: shortest form that reads back the same to 9 digits.
 std::string format_number(double v);
@@ -61,16 +88,16 @@ void read_fields(const JsonObjectReader& reader, std::span<const NumberField<Str
   for (const auto& f : fields) {
     if (const auto v = reader.number(f.key)) {
       check_range(*v, f.range, reader.path_of(f.key), f.unit);
-      target.*f.member = *v * f.si_per_user;
+      target.*f.member = f.scale.to_si(*v);
     }
   }
 }
 
-// Writes every field in user units.
+// Writes every field in user units (user_value).
 template <class Struct>
 void write_fields(std::span<const NumberField<Struct>> fields, const Struct& source,
                   nlohmann::json& out) {
-  for (const auto& f : fields) out[f.key] = source.*f.member / f.si_per_user;
+  for (const auto& f : fields) out[f.key] = user_value(source.*f.member, f.scale);
 }
 
 }  // namespace swingfree::api::detail

@@ -227,6 +227,10 @@ scenario_documents_and_listing() {
   cmp -s "$WORK/body" "$OPENAPI_YAML" || fail "served openapi.yaml differs from api/openapi.yaml"
   expect_status "$(request GET /v1/models)" 200 "models"
   [[ "$(field '[.models[].name] | join(",")')" == paper-servo,paper-ideal ]] || fail "models: $(body)"
+  # The presets list Table 2 as printed, not unit round trips such as 0.024999999999999998.
+  [[ "$(field '[.models[].model.actuators | .slew.kf, .luff.ki, .hoist.ki] | join(",")')" \
+      == 0.0053,0.025,0.025,0.0053,0.025,0.025 ]] || fail "models' gains: $(body)"
+  ! grep -Eq '[0-9]{15}' "$WORK/body" || fail "models: a number with 15 or more digits: $(body)"
   expect_status "$(request GET /metrics)" 200 "metrics"
   grep -q '^# TYPE swingfree_job_duration_seconds histogram$' "$WORK/body" || fail "histogram"
   grep -q '^swingfree_http_requests_total{route="/v1/maneuvers",status="200"} ' "$WORK/body" \

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "expect_input_error.hpp"
@@ -33,6 +35,14 @@ std::vector<double> all_fields(const CraneModel& m) {
   v.insert(v.end(), {e.initial_swing_tangential_rad, e.initial_swing_radial_rad, e.wind_x_mps2,
                      e.wind_y_mps2, e.swing_damping_per_s});
   return v;
+}
+
+// The paper-servo model JSON with every field spelled out, Table 2 as printed (also used by
+// tests/cli).
+std::string fixture_text() {
+  std::ifstream in(SWINGFREE_API_FIXTURES "/paper_servo_model.json");
+  EXPECT_TRUE(in) << "fixture missing";
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // The Table 2 servo of issue 2's model JSON, converted here from per-degree to per-radian units.
@@ -68,14 +78,11 @@ TEST(ModelJson, EmptyObjectIsThePaperServoModel) {
 }
 
 TEST(ModelJson, IssueExampleWithEveryFieldEqualsTheDefaults) {
-  // Issue 2's model JSON, every field spelled out (also used by tests/cli).
-  std::ifstream in(SWINGFREE_API_FIXTURES "/paper_servo_model.json");
-  ASSERT_TRUE(in) << "fixture missing";
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const CraneModel m = model_from_text(text);
+  const CraneModel m = model_from_text(fixture_text());
+  // Bit for bit: the reader converts Table 2's per-degree gains as the preset does.
   const std::vector<double> got = all_fields(m), want = all_fields(paper_servo_model());
   ASSERT_EQ(got.size(), want.size());
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12 * std::abs(want[i]));
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], want[i]) << "field " << i;
 }
 
 TEST(ModelJson, PresetsByNameAndAsBase) {
@@ -213,16 +220,76 @@ TEST(ModelJson, RoundTripOfRandomModels) {
     const CraneModel back = model_from_json(text_form);
     EXPECT_EQ(back.actuators.model, m.actuators.model);
     const std::vector<double> a = all_fields(m), b = all_fields(back);
+    // Values computed in core units: the nearest user value reads back within one unit in the
+    // last place (the conversion rounds once each way).
     for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_NEAR(b[i], a[i], 1e-12 * std::abs(a[i])) << "trial " << trial << " field " << i;
+      const double mag = std::abs(a[i]);
+      const double ulp = std::nextafter(mag, std::numeric_limits<double>::infinity()) - mag;
+      EXPECT_LE(std::abs(b[i] - a[i]), ulp) << "trial " << trial << " field " << i;
     }
+  }
+}
+
+// The presets' JSON lists the seed paper's Table 2 and Table 1 as printed: every number equals the
+// fixture's decimal exactly (not a unit round trip of it such as 0.024999999999999998), and it
+// reads back to the preset's own bits.
+TEST(ModelJson, PresetsReadBackAsTheTablesPrintThem) {
+  json table = json::parse(fixture_text());
+  for (const std::string& name : preset_names()) {
+    const CraneModel preset = preset_model(name);
+    table["actuators"]["model"] = name == "paper-ideal" ? "ideal" : "servo";
+    const json j = model_to_json(preset);
+    EXPECT_EQ(j, table) << name << ": " << j.dump();
+    const std::string text = j.dump();
+    EXPECT_NE(text.find("\"ki\":0.025,"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"kf\":0.0053,"), std::string::npos) << text;
+    const std::vector<double> back = all_fields(model_from_json(j)), want = all_fields(preset);
+    for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(back[i], want[i]) << name << " " << i;
+  }
+}
+
+// A value typed with up to 15 significant digits is written back as typed, and the model read
+// again has the same bits whatever the digits; per-degree gains, degrees and deg/s alike. (With
+// 16 or 17 digits two decimals can convert to one core value; the shorter one is written.)
+TEST(ModelJson, TypedDecimalsAreWrittenAsTyped) {
+  std::mt19937 rng(20240612);
+  std::uniform_real_distribution<double> scale(0.5, 1.5);
+  const json table = json::parse(fixture_text());
+  const char* kServoKeys[] = {"kf", "kp", "ki", "v_min", "v_max", "v_deadzone", "v_bias", "km",
+                              "tau", "gear_ratio"};
+  for (int trial = 0; trial < 170; ++trial) {
+    const int digits = 1 + trial % 17;
+    const auto typed = [&](double v) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.*g", digits, v * scale(rng));
+      return json::parse(buf);
+    };
+    json in = table;
+    for (const char* axis : {"slew", "luff", "hoist"}) {
+      for (const char* key : kServoKeys) {
+        in["actuators"][axis][key] = typed(table["actuators"][axis][key].get<double>());
+      }
+    }
+    in["geometry"]["boom_length"] = typed(2.37);
+    in["effects"] = {{"initial_swing", {{"tangential", typed(3.0)}, {"radial", typed(-2.0)}}},
+                     {"drive", {{"slew", {{"rate_max", typed(13.0)}, {"backlash", typed(0.2)}}},
+                                {"hoist", {{"rate_bias", typed(0.004)}}}}}};
+    const CraneModel m = model_from_json(in);
+    json out = model_to_json(m);
+    if (digits <= 15) EXPECT_EQ(out, in) << "digits " << digits << "\n in: " << in.dump() << "\nout: " << out.dump();
+    const CraneModel again = model_from_json(out);
+    const std::vector<double> a = all_fields(m), b = all_fields(again);
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(b[i], a[i]) << "digits " << digits;
+    EXPECT_EQ(again.effects.of(Axis::slew).rate_max, m.effects.of(Axis::slew).rate_max);
+    EXPECT_EQ(again.effects.of(Axis::slew).backlash, m.effects.of(Axis::slew).backlash);
+    EXPECT_EQ(again.effects.of(Axis::hoist).rate_bias, m.effects.of(Axis::hoist).rate_bias);
   }
 }
 
 TEST(ModelJson, ToJsonIsInUserUnitsAndListsOnlyActiveEffects) {
   const json j = model_to_json(paper_servo_model());
-  EXPECT_NEAR(j["actuators"]["slew"]["kf"].get<double>(), 0.0053, 1e-15);
-  EXPECT_NEAR(j["actuators"]["luff"]["km"].get<double>(), 143, 1e-12);
+  EXPECT_EQ(j["actuators"]["slew"]["kf"].get<double>(), 0.0053);
+  EXPECT_EQ(j["actuators"]["luff"]["km"].get<double>(), 143);
   EXPECT_EQ(j["actuators"]["hoist"]["gear_ratio"], 10);
   EXPECT_EQ(j["actuators"]["model"], "servo");
   EXPECT_EQ(j["effects"], json::object());

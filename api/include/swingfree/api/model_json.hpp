@@ -23,7 +23,9 @@ CraneModel model_from_json(const nlohmann::json& value, const std::string& path 
 CraneModel model_from_text(std::string_view json_text);
 
 // The full resolved model in user units: every geometry and servo field, the actuator model, and
-// the active effects. model_from_json(model_to_json(m)) reproduces m to rounding (1e-15 relative).
+// the active effects. Each number is the shortest decimal that reads back to m's value: a preset
+// lists Table 2 as printed, model_from_json(model_to_json(m)) reproduces a model read from JSON
+// bit for bit, and one computed in core units to within a unit in the last place.
 nlohmann::json model_to_json(const CraneModel& model);
 
 // Preset names, in a stable order: "paper-servo", "paper-ideal".
