@@ -40,16 +40,19 @@ Handler list_maneuvers(const Services& s) {
   return [s](const httplib::Request& req, httplib::Response& res) {
     const auto limit = static_cast<std::size_t>(number_param(req, "limit", 1, 1000, 100));
     const std::string cursor = req.has_param("cursor") ? req.get_param_value("cursor") : "";
-    const auto rows = s.store.list_maneuvers(limit, cursor);
+    // Diagnoses share the results table; the query leaves them out, so that a page is full
+    // whenever a next one exists. One row beyond the page says whether it does.
+    auto rows = s.store.list_maneuvers(limit + 1, cursor, kDiagnosisVersion);
+    const bool more = rows.size() > limit;
+    if (more) rows.pop_back();
     json items = json::array();
     for (const auto& r : rows) {
-      if (r.solver_version == kDiagnosisVersion) continue;  // a diagnosis, not a maneuver
       items.push_back({{"key", r.key},
                        {"url", maneuver_url(r.key)},
                        {"solver_version", r.solver_version},
                        {"created_at", rfc3339(r.created_at_ms)}});
     }
-    const json next = rows.size() == limit ? json(rows.back().key) : json(nullptr);
+    const json next = more ? json(rows.back().key) : json(nullptr);
     res.set_content(json{{"maneuvers", items}, {"next_cursor", next}}.dump(), kJson);
   };
 }

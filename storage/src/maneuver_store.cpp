@@ -93,12 +93,13 @@ bool ManeuverStore::put_maneuver(const ManeuverRecord& maneuver) {
 }
 
 std::vector<ManeuverSummary> ManeuverStore::list_maneuvers(std::size_t limit,
-                                                           const std::string& after_key) {
+                                                           const std::string& after_key,
+                                                           const std::string& except_version) {
   auto db = pool_.acquire();
   Query q = db->query(
-      "SELECT key, created_at, solver_version FROM maneuvers WHERE key > ?1 "
-      "ORDER BY key LIMIT ?2");
-  q.bind(1, after_key).bind(2, static_cast<std::int64_t>(limit));
+      "SELECT key, created_at, solver_version FROM maneuvers "
+      "WHERE key > ?1 AND (?3 = '' OR solver_version <> ?3) ORDER BY key LIMIT ?2");
+  q.bind(1, after_key).bind(2, static_cast<std::int64_t>(limit)).bind(3, except_version);
   std::vector<ManeuverSummary> out;
   while (q.step()) out.push_back({q.text(0), q.int64(1), q.text(2)});
   return out;

@@ -223,6 +223,29 @@ scenario_documents_and_listing() {
   cursor=$(field .next_cursor)
   expect_status "$(request GET "/v1/maneuvers?limit=2&cursor=$cursor")" 200 "second page"
   [[ "$(field '.maneuvers | length')" == 1 && "$(field .next_cursor)" == null ]] || fail "page 2: $(body)"
+  # Diagnoses live in the same table (solver version swingfree-diag/1): interleave some with the
+  # maneuvers' keys (before the first, two after each of the first two) and page one at a time.
+  # Every page that has a next_cursor is full, and the pages list each maneuver once, in order.
+  local keys k
+  keys=$(sql 'SELECT key FROM maneuvers ORDER BY key' | tr '\n' ' ')
+  for k in 0 $(echo "$keys" | cut -d' ' -f1-2); do
+    for suffix in a b; do
+      sql "INSERT INTO maneuvers VALUES ('${k}${suffix}', '{\"diagnosis\":{}}', '{}', 0, 'swingfree-diag/1')"
+    done
+  done
+  local listed="" page
+  cursor=""
+  for page in 1 2 3 4; do
+    expect_status "$(request GET "/v1/maneuvers?limit=1${cursor:+&cursor=$cursor}")" 200 "page $page of 1"
+    listed+="$(field '.maneuvers[].key') "
+    cursor=$(field '.next_cursor // empty')
+    if [[ -n "$cursor" ]]; then
+      [[ "$(field '.maneuvers | length')" == 1 ]] || fail "page $page is short with a next_cursor: $(body)"
+    else
+      break
+    fi
+  done
+  [[ "$listed" == "$keys" ]] || fail "pages listed '$listed', expected '$keys'"
   expect_status "$(request GET /v1/openapi.yaml)" 200 "openapi"
   cmp -s "$WORK/body" "$OPENAPI_YAML" || fail "served openapi.yaml differs from api/openapi.yaml"
   expect_status "$(request GET /v1/models)" 200 "models"

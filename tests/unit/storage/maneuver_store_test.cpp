@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -44,6 +45,34 @@ TEST_F(Store, ListsManeuversInKeyPagesWithoutGapsOrRepeats) {
     cursor = rows.back().key;
   }
   EXPECT_EQ(seen, "abcde");
+}
+
+// Results of another kind (diagnoses, under their own solver version) interleaved with the
+// maneuvers: the query leaves them out, so every page but the last is full and the pages list
+// each maneuver once.
+TEST_F(Store, ListingLeavesOutAVersionInTheQuery) {
+  for (const char* k : {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j"}) {
+    ManeuverRecord r = maneuver(k);
+    // b, c, d, g, h, i are the other kind: runs of three between the maneuvers.
+    if (std::string("bcdghi").find(k[0]) != std::string::npos) r.solver_version = "other-1";
+    store_.put_maneuver(r);
+  }
+  std::vector<std::string> pages;
+  std::string cursor;
+  for (int page = 0; page < 10; ++page) {
+    const auto rows = store_.list_maneuvers(2, cursor, "other-1");
+    if (rows.empty()) break;
+    std::string keys;
+    for (const auto& r : rows) {
+      EXPECT_EQ(r.solver_version, "test-1");
+      keys += r.key;
+    }
+    pages.push_back(keys);
+    cursor = rows.back().key;
+  }
+  EXPECT_EQ(pages, (std::vector<std::string>{"ae", "fj"}));
+  // Without a version to leave out, every row is listed.
+  EXPECT_EQ(store_.list_maneuvers(20, "").size(), 10u);
 }
 
 TEST_F(Store, OneActiveJobPerKey) {

@@ -77,8 +77,11 @@ class ManeuverStore {
   std::optional<ManeuverRecord> find_maneuver(const std::string& key);
   // Inserts the maneuver; false (and no change) when its key is already cached.
   bool put_maneuver(const ManeuverRecord& maneuver);
-  // Up to limit maneuvers with keys after after_key, in key order (keyset pagination).
-  std::vector<ManeuverSummary> list_maneuvers(std::size_t limit, const std::string& after_key);
+  // Up to limit maneuvers with keys after after_key, in key order (keyset pagination), leaving
+  // out those stored under solver version `except_version` (none left out when empty). The
+  // query does the leaving out, so the page is full whenever that many rows remain.
+  std::vector<ManeuverSummary> list_maneuvers(std::size_t limit, const std::string& after_key,
+                                              const std::string& except_version = "");
   std::int64_t count_maneuvers();
 
   // --- jobs ---
