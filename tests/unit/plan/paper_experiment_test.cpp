@@ -2,6 +2,9 @@
 // flown on the servo model: Tables 4-7 and the paper's central finding.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "paper_case.hpp"
 #include "swingfree/plan/optimizer.hpp"
 
@@ -11,6 +14,44 @@ namespace {
 using test::kMethod1MaxDuration_s;
 using test::kMethod2MaxDuration_s;
 using test::paper_case;
+
+// The paper's problem fixes the commanded distance, so the slew servo (Table 2: KI 0.005 V/deg,
+// Kp 0.05 V/(deg/s), Km 145 (deg/s)/V, tau 0.01 s, Vdz 0.35 V, Vb -0.33 V, N 100) leaves the
+// slew short of its target. Derivation (docs/physics.md, "Rest state"): a joint at rest needs
+// |KI e + Vb| <= Vdz, e the command minus motor angle, so a positive move stops at the latest
+// where Vc enters the dead band, (Vdz - Vb) / (KI N) = 1.36 deg short. A move that saturated
+// wound the integral path up and approaches that edge from outside the band, where the loop is
+// linear: the error decays onto the edge on the slow root of tau s^2 + (1 + Km Kp) s + Km KI,
+// e(t) - edge = (e(t0) - edge) exp(-lambda (t - t0)). A move that did not wind up rests inside
+// the band, between 1.36 deg short and (Vdz + Vb) / (KI N) = 0.04 deg beyond.
+void expect_slew_short_by_dead_zone_and_creep(const ManeuverResult& res) {
+  const double ki = 0.005, kp = 0.05, km = 145.0, tau = 0.01, v_dz = 0.35, v_b = -0.33, n = 100;
+  const double short_edge_deg = -(v_dz - v_b) / (ki * n), beyond_edge_deg = (v_dz + v_b) / (ki * n);
+  const double b = 1.0 + km * kp, c = km * ki;
+  const double lambda = (b - std::sqrt(b * b - 4.0 * tau * c)) / (2.0 * tau);  // 0.0879 1/s
+  // Held error: the largest over the 100 Hz samples from one period after tf, which for a slew
+  // creeping onto its edge is the first of them; final error: at tf + 4 periods, interpolated.
+  const double period = 2.0 * kPi * std::sqrt(1.0 / 9.81);
+  const double t_hold = std::ceil((res.duration_s + period) * 100.0) / 100.0;
+  const double t_end = res.duration_s + 4.0 * period;
+  const double final_deg = rad_to_deg(res.metrics_servo.final_joint_error[0]);
+  const double held_deg = rad_to_deg(res.metrics_servo.held_joint_error[0]);
+  if (held_deg > std::abs(final_deg) + 1e-9) {
+    // Still creeping: short of the target by more than the edge.
+    const double predicted_deg =
+        short_edge_deg + (-held_deg - short_edge_deg) * std::exp(-lambda * (t_end - t_hold));
+    std::printf("slew creeps: %.6f deg short one period after tf, %.9f deg at the window end "
+                "(predicted %.9f)\n", held_deg, -final_deg, -predicted_deg);
+    // Measured 7e-8 deg: the linear interpolation of the final error between samples, at most
+    // lambda^2 |e - edge| h^2 / 8 = 7e-8 deg for h = 10 ms.
+    EXPECT_NEAR(final_deg, predicted_deg, 2e-7);
+    EXPECT_LT(final_deg, short_edge_deg);
+  } else {
+    std::printf("slew at rest %.9f deg short\n", -final_deg);
+    EXPECT_GE(final_deg, short_edge_deg - 1e-6);
+    EXPECT_LE(final_deg, beyond_edge_deg + 1e-6);
+  }
+}
 
 TEST(PaperExperiment, Method2OptimizedOnIdealActuatorsSwingsOnTheServo) {
   const ManeuverResult res =
@@ -30,9 +71,7 @@ TEST(PaperExperiment, Method2OptimizedOnTheServoIsSwingFree) {
   EXPECT_LE(res.metrics_servo.residual_fraction_tangential_pct, 1.0);
   EXPECT_LE(res.metrics_servo.residual_fraction_radial_pct, 1.0);
   EXPECT_NEAR(res.duration_s, 4.66, 0.3);
-  // The paper's problem fixes the commanded distance: the slew dead-zone (1.36 deg) and, after
-  // saturating, the slow creep of the wound-up position loop leave it short.
-  EXPECT_LT(rad_to_deg(res.metrics_servo.final_joint_error[0]), -1.0);
+  expect_slew_short_by_dead_zone_and_creep(res);
 }
 
 TEST(PaperExperiment, Method1IsSwingFreeEitherWay) {
