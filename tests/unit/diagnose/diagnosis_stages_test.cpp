@@ -54,14 +54,18 @@ TEST_P(Localization, PutsTheGapInTheStageAndChannelOfTheEffect) {
   ASSERT_TRUE(a.completed);
   EXPECT_EQ(a.where().stage, c.stage) << stage_name(a.where().stage);
   EXPECT_GT(a.stage_share(c.stage), 0.6);
-  if (c.stage == Stage::actuator) {
-    EXPECT_EQ(a.where().channel, c.channel);
-  }
+  EXPECT_EQ(a.where().channel, c.channel) << channel_name(a.where().channel);
   double total = 0.0;
   for (const GapCell& cell : a.cells) total += cell.share;
   EXPECT_NEAR(total, 1.0, 1e-9);
 }
 
+// The expected channels. Actuator effects: the joint they act on. The runs slew 25-45 deg and
+// luff 6-15 deg, so the largest swing, and what damping, a longer cable or a late sensor change
+// most, is the slew's tangential one. A wind along world x tilts the rest direction by
+// atan(0.4 / 9.81) = 2.3 deg towards +x, in the slewing frame 2.3 deg cos(slew) radially and
+// -2.3 deg sin(slew) tangentially: these runs stay within slew -34..11 deg (rms of cos 0.96, of
+// sin 0.29), so the radial channel. A radial sensor offset shows on the radial channel only.
 INSTANTIATE_TEST_SUITE_P(
     Effects, Localization,
     ::testing::Values(
@@ -74,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
                   }},
         StageCase{"damping", Stage::payload, Channel::swing_tangential,
                   [](CraneModel& m) { m.effects.swing_damping_per_s = 0.3; }},
-        StageCase{"wind", Stage::payload, Channel::swing_tangential,
+        StageCase{"wind", Stage::payload, Channel::swing_radial,
                   [](CraneModel& m) { m.effects.wind_x_mps2 = 0.4; }},
         StageCase{"cable", Stage::payload, Channel::swing_tangential,
                   [](CraneModel& m) { m.effects.cable_length_offset_m = 0.15; }},
