@@ -1,12 +1,17 @@
 // An independent formulation of the payload: a Cartesian point mass in the world frame, held on
-// the cable by a constraint force, with the boom tip moved along its own world-frame formula.
-// Against it the core's swing-angle model must agree to < 0.01 deg on three-axis maneuvers with
-// hoisting, wind, swing damping and a pivot offset.
+// the cable by a constraint force, with the boom tip moved along its own world-frame formula and
+// the joints either ideal (closed form) or driven by servos integrated here from the seed
+// paper's equations, the hoist through its drum. Against it the core's swing-angle model must
+// agree to its integration error on three-axis maneuvers with hoisting, wind, swing damping,
+// aero drag and a pivot offset.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "sim_test_support.hpp"
 
@@ -46,17 +51,52 @@ TipMotion tip_motion(const CraneGeometry& g, const Motion1d& slew, const Motion1
   return {rz * p, rz_dot * p + rz * p_dot, rz_ddot * p + 2.0 * rz_dot * p_dot + rz * p_ddot};
 }
 
-// The Cartesian reference: payload position r and velocity v in the world frame. The cable
-// tension lambda*d (d = r - r_tip) follows from the second derivative of the constraint
-// |d|^2 = L(t)^2; after each step r and v are projected back onto the constraint.
+// The joint servo of each axis (seed eqs 4-10, docs/physics.md "Joint servos"), written out here
+// from the equations on the motor side: motor angle = N * joint angle (slew, luff) or
+// N * cable length / drum radius (hoist). Only the model's parameter values are shared with the
+// core, not its formulation.
+struct ReferenceServo {
+  ServoParams p;
+  double joint_per_motor;  // 1/N, or drum radius / N for the hoist
+  double rest_error;       // command minus motor angle at rest: the smallest |e| with
+                           // |KI e + Vb| <= Vdz
+  ReferenceServo(const ServoParams& params, double joint_per_servo_rad)
+      : p(params), joint_per_motor(joint_per_servo_rad / params.gear_ratio) {
+    const double excess = std::abs(p.v_bias_V) - p.v_deadzone_V;
+    rest_error = excess <= 0.0 ? 0.0 : -std::copysign(excess, p.v_bias_V) / p.ki_V_per_rad;
+  }
+  // Motor acceleration for the commanded travel (joint units, from the start) and rate.
+  double motor_acc(const Motion1d& command, double motor_angle, double motor_rate) const {
+    const double cmd_angle = rest_error + command.position / joint_per_motor;
+    const double cmd_rate = command.rate / joint_per_motor;
+    const double v_i = (p.kp_V_s_per_rad + p.kf_V_s_per_rad) * cmd_rate -
+                       p.kp_V_s_per_rad * motor_rate + p.ki_V_per_rad * (cmd_angle - motor_angle);
+    const double v_c = std::clamp(v_i, p.v_min_V, p.v_max_V) + p.v_bias_V;
+    const double v_m = v_c > p.v_deadzone_V    ? v_c - p.v_deadzone_V
+                       : v_c < -p.v_deadzone_V ? v_c + p.v_deadzone_V
+                                               : 0.0;
+    return (p.km_rad_per_V_s * v_m - motor_rate) / p.tau_s;
+  }
+};
+
+// The Cartesian reference: payload position r and velocity v in the world frame, and with servos
+// each axis' motor angle (from its start) and rate, integrated together. The cable tension
+// lambda*d (d = r - r_tip) follows from the second derivative of the constraint |d|^2 = L(t)^2;
+// after each step r and v are projected back onto the constraint.
 class CartesianPayload {
  public:
   CartesianPayload(const CraneModel& model, const Maneuver& m) : model_(model), m_(m) {
+    servo_ = model.actuators.model == ActuatorModel::servo;
+    for (int a = 0; a < kAxisCount; ++a) {
+      const double joint_per_servo_rad = a == 2 ? model.geometry.drum_radius_m : 1.0;
+      servos_.emplace_back(model.actuators.servo[a], joint_per_servo_rad);
+    }
     const Effects& e = model.effects;
     const Vector3d rest_dir =
         Vector3d(e.wind_x_mps2, e.wind_y_mps2, -model.geometry.gravity_mps2).normalized();
-    r_ = tip(0.0).r + m.start.cable_m * rest_dir;
-    v_.setZero();
+    x_.setZero();
+    const Joints q = joints(0.0, 0.0, x_);
+    x_.segment<3>(kR) = tip_motion(model.geometry, q.slew, q.luff).r + q.cable.position * rest_dir;
   }
 
   // Advance from t to t + h in n RK4 steps.
@@ -70,64 +110,96 @@ class CartesianPayload {
 
   // Swing angles of the cable at time t, as docs/conventions.md defines them.
   std::array<double, 2> swing_rad(double t) const {
-    const Vector3d u = (r_ - tip(t).r).normalized();
-    const double slew = bcb_motion(m_.slew, m_.start.slew_rad, t).position;
-    const Vector3d e_r(std::cos(slew), std::sin(slew), 0.0), e_t(-std::sin(slew), std::cos(slew), 0.0);
+    const Joints q = joints(t, t, x_);
+    const Vector3d tip = tip_motion(model_.geometry, q.slew, q.luff).r;
+    const Vector3d u = (x_.segment<3>(kR) - tip).normalized();
+    const double slew = q.slew.position;
+    const Vector3d e_r(std::cos(slew), std::sin(slew), 0.0);
+    const Vector3d e_t(-std::sin(slew), std::cos(slew), 0.0);
     return {std::asin(u.dot(e_t)), std::atan2(u.dot(e_r), -u.z())};
   }
 
  private:
-  // Joint motion at t on the pieces that hold at piece_t (a step's midpoint).
-  TipMotion tip(double t, double piece_t) const {
-    return tip_motion(model_.geometry, bcb_motion(m_.slew, m_.start.slew_rad, t, piece_t),
-                      bcb_motion(m_.luff, m_.start.luff_rad, t, piece_t));
-  }
-  TipMotion tip(double t) const { return tip(t, t); }
-  Motion1d cable(double t, double piece_t) const {
-    return bcb_motion(m_.hoist, m_.start.cable_m, t, piece_t);
+  // State: motor angles (3), motor rates (3), then r and v.
+  using State = Eigen::Matrix<double, 12, 1>;
+  static constexpr int kMotorAngle = 0, kMotorRate = 3, kR = 6, kV = 9;
+
+  struct Joints {
+    Motion1d slew, luff, cable;
+    std::array<double, kAxisCount> motor_acc{};
+  };
+
+  // Joint motion at t on the command pieces that hold at piece_t (a step's midpoint): the
+  // commands' closed form for ideal actuators, the servo states' for servos.
+  Joints joints(double t, double piece_t, const State& x) const {
+    const BangCoastBang* b[kAxisCount] = {&m_.slew, &m_.luff, &m_.hoist};
+    const double start[kAxisCount] = {m_.start.slew_rad, m_.start.luff_rad, m_.start.cable_m};
+    Motion1d q[kAxisCount];
+    Joints out;
+    for (int a = 0; a < kAxisCount; ++a) {
+      if (!servo_) {
+        q[a] = bcb_motion(*b[a], start[a], t, piece_t);
+        continue;
+      }
+      const ReferenceServo& s = servos_[a];
+      const double angle = x[kMotorAngle + a], rate = x[kMotorRate + a];
+      out.motor_acc[a] = s.motor_acc(bcb_motion(*b[a], 0.0, t, piece_t), angle, rate);
+      q[a] = {start[a] + s.joint_per_motor * angle, s.joint_per_motor * rate,
+              s.joint_per_motor * out.motor_acc[a]};
+    }
+    out.slew = q[0];
+    out.luff = q[1];
+    out.cable = q[2];
+    return out;
   }
 
-  // Payload acceleration: gravity, wind, damping relative to the tip, and the cable tension.
-  Vector3d acceleration(double t, double piece_t, const Vector3d& r, const Vector3d& v) const {
-    const TipMotion tm = tip(t, piece_t);
-    const Motion1d l = cable(t, piece_t);
+  // State derivative: the motors', and the payload's under gravity, wind, damping relative to the
+  // tip, aero drag -k |v| v in still air, and the cable tension.
+  State derivative(double t, double piece_t, const State& x) const {
+    const Joints q = joints(t, piece_t, x);
+    const TipMotion tm = tip_motion(model_.geometry, q.slew, q.luff);
+    const Motion1d& l = q.cable;
     const Effects& e = model_.effects;
+    const Vector3d r = x.segment<3>(kR), v = x.segment<3>(kV);
     const Vector3d d = r - tm.r, d_dot = v - tm.v;
     const Vector3d f = Vector3d(e.wind_x_mps2, e.wind_y_mps2, -model_.geometry.gravity_mps2) -
-                       e.swing_damping_per_s * d_dot;
+                       e.swing_damping_per_s * d_dot - e.aero_drag_per_m * v.norm() * v;
     // (|d|^2)'' / 2 = d.d'' + |d'|^2 = L L'' + L'^2, with d'' = f + lambda d - a_tip.
     const double lambda =
         (l.position * l.acc + l.rate * l.rate - d_dot.squaredNorm() - d.dot(f - tm.a)) /
         d.squaredNorm();
-    return f + lambda * d;
+    State dx;
+    dx.segment<3>(kMotorAngle) = x.segment<3>(kMotorRate);
+    dx.segment<3>(kMotorRate) = Vector3d(q.motor_acc[0], q.motor_acc[1], q.motor_acc[2]);
+    dx.segment<3>(kR) = v;
+    dx.segment<3>(kV) = f + lambda * d;
+    return dx;
   }
 
   void step(double t, double h) {
     const double mid = t + 0.5 * h;
-    const Vector3d k1r = v_, k1v = acceleration(t, mid, r_, v_);
-    const Vector3d k2r = v_ + 0.5 * h * k1v;
-    const Vector3d k2v = acceleration(mid, mid, r_ + 0.5 * h * k1r, k2r);
-    const Vector3d k3r = v_ + 0.5 * h * k2v;
-    const Vector3d k3v = acceleration(mid, mid, r_ + 0.5 * h * k2r, k3r);
-    const Vector3d k4r = v_ + h * k3v;
-    const Vector3d k4v = acceleration(t + h, mid, r_ + h * k3r, k4r);
-    r_ += h / 6.0 * (k1r + 2.0 * (k2r + k3r) + k4r);
-    v_ += h / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v);
+    const State k1 = derivative(t, mid, x_);
+    const State k2 = derivative(mid, mid, x_ + 0.5 * h * k1);
+    const State k3 = derivative(mid, mid, x_ + 0.5 * h * k2);
+    const State k4 = derivative(t + h, mid, x_ + h * k3);
+    x_ += h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
   }
 
   // Onto |d| = L and d.d' = L L'.
   void project(double t) {
-    const TipMotion tm = tip(t);
-    const Motion1d l = cable(t, t);
-    const Vector3d u = (r_ - tm.r).normalized();
-    r_ = tm.r + l.position * u;
-    const Vector3d d_dot = v_ - tm.v;
-    v_ = tm.v + l.rate * u + (d_dot - d_dot.dot(u) * u);
+    const Joints q = joints(t, t, x_);
+    const TipMotion tm = tip_motion(model_.geometry, q.slew, q.luff);
+    const Vector3d u = (x_.segment<3>(kR) - tm.r).normalized();
+    x_.segment<3>(kR) = tm.r + q.cable.position * u;
+    const Vector3d d_dot = x_.segment<3>(kV) - tm.v;
+    x_.segment<3>(kV) = tm.v + q.cable.rate * u + (d_dot - d_dot.dot(u) * u);
   }
 
   const CraneModel& model_;
   Maneuver m_;
-  Vector3d r_, v_;
+  bool servo_{false};
+  std::vector<ReferenceServo> servos_;
+  State x_;
 };
 
 // Largest swing-angle difference (deg) between the core and the Cartesian reference, and the
@@ -135,10 +207,12 @@ class CartesianPayload {
 struct Agreement {
   double max_difference_deg{0.0}, max_swing_deg{0.0};
 };
-Agreement compare_with_reference(const CraneModel& model, const Maneuver& m, double duration_s) {
+Agreement compare_with_reference(const CraneModel& model, const Maneuver& m, double duration_s,
+                                  double core_step_s = SimulationOptions{}.max_step_s) {
   const JointCommands commands = test::bcb_commands(m.slew, m.luff, m.hoist);
   SimulationOptions options;
   options.duration_s = duration_s;
+  options.max_step_s = core_step_s;
   const RunLog log = simulate_run(model, commands, m.start, options);
   EXPECT_EQ(log.status, SimulationStatus::completed);
 
@@ -172,22 +246,50 @@ TEST(ConstraintReference, ThreeAxisManeuverWithHoistingAgrees) {
   std::printf("three-axis maneuver: max swing %.3f deg, max difference %.3e deg\n",
               a.max_swing_deg, a.max_difference_deg);
   EXPECT_GT(a.max_swing_deg, 5.0);  // a maneuver that actually swings the payload
-  EXPECT_LT(a.max_difference_deg, 0.01);
+  // Measured 6.1e-9 deg: the core's RK4 error at its 2.5 ms step (the reference steps 0.1 ms),
+  // the size of its default-step error on the paper maneuver (convergence_test: 3.4e-9 deg).
+  EXPECT_LT(a.max_difference_deg, 2e-8);
 }
 
-TEST(ConstraintReference, PivotOffsetWindAndDampingAgree) {
-  CraneModel model = paper_ideal_model();
+// A pivot offset of 0.4 m, wind (0.6, -0.4) m/s^2 and swing damping 0.15 1/s on a model.
+CraneModel with_offset_wind_and_damping(CraneModel model) {
   model.geometry.pivot_offset_m = 0.4;
   model.effects.wind_x_mps2 = 0.6;
   model.effects.wind_y_mps2 = -0.4;
   model.effects.swing_damping_per_s = 0.15;
+  return model;
+}
+
+TEST(ConstraintReference, PivotOffsetWindAndDampingAgree) {
+  const CraneModel model = with_offset_wind_and_damping(paper_ideal_model());
   Maneuver m = three_axis_maneuver();
   m.start.slew_rad = deg_to_rad(-25.0);
   const Agreement a = compare_with_reference(model, m, 6.0);
   std::printf("with offset, wind, damping: max swing %.3f deg, max difference %.3e deg\n",
               a.max_swing_deg, a.max_difference_deg);
   EXPECT_GT(a.max_swing_deg, 5.0);
-  EXPECT_LT(a.max_difference_deg, 0.01);
+  EXPECT_LT(a.max_difference_deg, 2e-8);  // measured 5.3e-9 deg, the core's step error as above
+}
+
+TEST(ConstraintReference, ServosHoistDrumAndAeroDragAgree) {
+  CraneModel model = with_offset_wind_and_damping(paper_servo_model());
+  model.effects.aero_drag_per_m = 0.8;
+  // Every axis saturates (slew 27.9 deg/s commanded against 13.5 deg/s, hoist 0.18 against
+  // 0.05 m/s), so the run crosses the saturation and dead-zone kinks.
+  const Maneuver m = three_axis_maneuver();
+  const Agreement coarse = compare_with_reference(model, m, 6.0);
+  const Agreement fine = compare_with_reference(model, m, 6.0, 0.0001);
+  std::printf("servos, drum, drag: max swing %.3f deg, max difference %.3e deg at the core's "
+              "default step, %.3e deg at 0.1 ms\n",
+              coarse.max_swing_deg, coarse.max_difference_deg, fine.max_difference_deg);
+  EXPECT_GT(coarse.max_swing_deg, 5.0);
+  // Measured 5.1e-6 deg at the default 2.5 ms: the core's local error where a saturation or
+  // dead-zone kink falls inside a step (docs/physics.md, "Integration"; convergence_test
+  // measures 3.2e-6 deg on the paper's servo maneuver).
+  EXPECT_LT(coarse.max_difference_deg, 1.5e-5);
+  // At the reference's own 0.1 ms step the formulations agree to round-off: measured 9.9e-12 deg
+  // over 60,000 steps.
+  EXPECT_LT(fine.max_difference_deg, 1e-10);
 }
 
 }  // namespace
