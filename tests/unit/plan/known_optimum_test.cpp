@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "paper_case.hpp"
 #include "swingfree/plan/optimizer.hpp"
@@ -38,9 +39,26 @@ TEST(KnownOptimum, SmallSlewOnALinearPendulumEndsSwingFree) {
   // The closed form agrees that the residual is gone: far below that of half-period pulses.
   const BangCoastBang half{0.5 * period, 0.5 * period, 2.0 * period, b.distance};
   EXPECT_LT(residual_spectrum(b, omega), 0.01 * residual_spectrum(half, omega));
-  // And the full-period pulse pair is itself an optimum of this family.
-  const BangCoastBang full{period, period, 2.0 * period, b.distance};
-  EXPECT_LT(residual_spectrum(full, omega), 1e-12);
+  // The full-period pulse pair, where the closed form's residual vanishes, flown on the core's
+  // nonlinear pendulum: what remains is what the linear pendulum leaves out.
+  const auto fly_full_pulses = [&](double distance) {
+    ManeuverPlan pair;
+    pair.of(Axis::slew) = {true, BangCoastBang{period, period, 2.0 * period, distance}, distance};
+    StartConfiguration end = r.start;
+    end.slew_rad += distance;
+    const MetricsSpec spec = make_metrics_spec(r.model, 2.0 * period, end, r.residual_tolerance_pct,
+                                               r.position_tolerance_rad, r.cable_tolerance_m);
+    return evaluate_maneuver(r.model, pair.commands(), r.start, spec, r.sample_hz)
+        .residual_fraction_tangential_pct;
+  };
+  const double full_pct = fly_full_pulses(b.distance), half_pct = fly_full_pulses(0.5 * b.distance);
+  std::printf("full-period pulses on the core: tangential residual %.4e %% (%.4e %% at half the "
+              "distance)\n", full_pct, half_pct);
+  // Reversing the slew mirrors the tangential swing, so the remainder has no second-order part:
+  // it is third order in the motion, its fraction of the first-order peak second order, and
+  // halving the distance quarters it (measured 0.0481 % and 0.0120 %, ratio 3.998).
+  EXPECT_LT(full_pct, 0.06);
+  EXPECT_NEAR(full_pct / half_pct, 4.0, 0.05);
   EXPECT_LT(res.metrics_model.residual_fraction_tangential_pct, 1.0);
   EXPECT_NEAR(res.metrics_model.final_joint_error[0], 0.0, 1e-9);
 }

@@ -23,7 +23,14 @@ TEST(BangCoastBang, ReachesItsDistance) {
   ASSERT_TRUE(b.valid());
   const RateProfile p = b.to_rate_profile();
   EXPECT_NEAR(p.integral_to(b.tf_s), 2.0, 1e-12);
-  EXPECT_NEAR(p.rate_at(2.0), b.peak_rate(), 1e-12);
+  // The trapezoid's area is v (tf - tp1/2 - tp2/2) = 2.25 v, so its peak is 2 / 2.25 = 8/9:
+  // reached after tp1 = 1 s, held to tf - tp2 = 2.5 s, half of it halfway up and down.
+  EXPECT_DOUBLE_EQ(b.peak_rate(), 8.0 / 9.0);
+  EXPECT_DOUBLE_EQ(p.rate_at(0.5), 4.0 / 9.0);
+  EXPECT_DOUBLE_EQ(p.rate_at(1.0), 8.0 / 9.0);
+  EXPECT_DOUBLE_EQ(p.rate_at(2.0), 8.0 / 9.0);
+  EXPECT_DOUBLE_EQ(p.rate_at(2.75), 4.0 / 9.0);
+  EXPECT_DOUBLE_EQ(p.rate_at(3.0), 0.0);
 }
 
 }  // namespace
