@@ -110,6 +110,7 @@ json maneuver_metrics_to_json(const ManeuverMetrics& m) {
       {"residual_cost_deg_s", finite_or_null(rad_to_deg(m.residual_cost_rad_s))},
       {"residual_fraction_tangential_pct", finite_or_null(m.residual_fraction_tangential_pct)},
       {"residual_fraction_radial_pct", finite_or_null(m.residual_fraction_radial_pct)},
+      {"residual_of_peak_pct", finite_or_null(m.residual_of_peak_pct)},
       {"residual_amplitude_tangential_deg",
        finite_or_null(rad_to_deg(m.residual_amplitude_tangential_rad))},
       {"residual_amplitude_radial_deg",

@@ -276,7 +276,10 @@ TEST(ModelJson, TypedDecimalsAreWrittenAsTyped) {
                                 {"hoist", {{"rate_bias", typed(0.004)}}}}}};
     const CraneModel m = model_from_json(in);
     json out = model_to_json(m);
-    if (digits <= 15) EXPECT_EQ(out, in) << "digits " << digits << "\n in: " << in.dump() << "\nout: " << out.dump();
+    if (digits <= 15) {
+      EXPECT_EQ(out, in) << "digits " << digits << "\n in: " << in.dump()
+                         << "\nout: " << out.dump();
+    }
     const CraneModel again = model_from_json(out);
     const std::vector<double> a = all_fields(m), b = all_fields(again);
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(b[i], a[i]) << "digits " << digits;

@@ -44,7 +44,10 @@ TEST(KnownOptimum, SmallSlewOnALinearPendulumEndsSwingFree) {
   // nonlinear pendulum: what remains is what the linear pendulum leaves out.
   const auto fly_full_pulses = [&](double distance) {
     ManeuverPlan pair;
-    pair.of(Axis::slew) = {true, BangCoastBang{period, period, 2.0 * period, distance}, distance};
+    AxisManeuver& slew = pair.of(Axis::slew);
+    slew.active = true;
+    slew.profile = BangCoastBang{period, period, 2.0 * period, distance};
+    slew.requested_distance = distance;
     StartConfiguration end = r.start;
     end.slew_rad += distance;
     const MetricsSpec spec = make_metrics_spec(r.model, 2.0 * period, end, r.residual_tolerance_pct,
