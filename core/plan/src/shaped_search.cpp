@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>  // IWYU pragma: keep
@@ -36,6 +37,16 @@ constexpr int kPerAxis = 6;
 constexpr double kMinRamp_s = 0.04;
 // Residual row of the coast speed fraction u per axis: kSpeedPull (1 - u), in tolerance units.
 constexpr double kSpeedPull = 0.3;
+// The shortening continuation: first step (in longest periods), resolution, the margin a
+// shortened plan must keep, and the weight of the row that pins its duration (per
+// kDurationResolution_s of difference).
+constexpr double kFirstShorteningStep = 0.2;
+constexpr double kDurationResolution_s = 0.05;
+constexpr double kShortenedRatio = 0.7;
+constexpr double kPinWeight = 3.0;
+// Residual window, in end periods, that the solve's trials fly (the swing samples need two; the
+// rest shows the joints' creep): the point a solve ends at is flown on the full window.
+constexpr double kScreenPeriods = 2.5;
 // Residual row of the hold h: kHoldPull h / T, T the longest period.
 constexpr double kHoldPull = 0.3;
 // Slowest coast speed the solve may choose, as a fraction of the largest one.
@@ -144,35 +155,44 @@ class ShapedSolve {
     }
   }
 
-  // Tries the coast speeds fastest first within the time horizon; the first feasible plan wins.
+  // Tries the coast speeds fastest first; the first plan that meets the tolerances is shortened
+  // and wins. The search does not look at max_duration (optimize() checks the result against
+  // it), so a larger bound can never give a longer plan.
   ShapedSearchOutcome run() {
     ShapedSearchOutcome out;
     double best_ratio = kInfeasible;
-    const double horizon = time_horizon_s(r_);
     for (double fraction : kSpeedFractions) {
       std::vector<double> x = seed(fraction);
       double ratio = kInfeasible;
-      if (!solve(x, fraction, &ratio)) {
+      swing_allowance_rad_.assign(cables_.size(), 0.0);
+      pinned_duration_s_.reset();
+      Eigen::MatrixXd jacobian;
+      if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian)) {
         out.stop_reason = "cancelled or evaluation budget reached";
         break;
       }
       const ManeuverPlan plan = plan_at(x, fraction);
-      const bool in_time = plan.duration_s() <= horizon;
-      if (out.plan.duration_s() == 0.0 || (in_time && ratio < best_ratio)) {
+      if (out.plan.duration_s() == 0.0 || ratio < best_ratio) {
         best_ratio = ratio;
         out.plan = plan;
       }
-      if (ratio <= 1.0 && in_time) {
+      if (ratio <= 1.0) {
+        const double before_s = plan.duration_s();
+        if (!shorten(x, fraction, &ratio, &jacobian)) {
+          out.stop_reason = "cancelled or evaluation budget reached";
+          break;
+        }
         out.feasible = true;
-        out.plan = plan;
-        char buf[160];
+        out.plan = plan_at(x, fraction);
+        char buf[200];
         std::snprintf(buf, sizeof buf,
-                      "shaped steps at %.0f %% of the speed limit; worst tolerance ratio %.2f",
-                      100.0 * fraction, ratio);
+                      "shaped steps at %.0f %% of the speed limit, shortened from %.3f s; worst "
+                      "tolerance ratio %.2f",
+                      100.0 * fraction, before_s, ratio);
         out.stop_reason = buf;
         return out;
       }
-      if (!in_time) break;  // slower coasts only take longer
+      if (plan.duration_s() > kMaxTimeHorizon_s) break;  // slower coasts only take longer
     }
     if (out.stop_reason.empty()) out.stop_reason = "no shaped plan met the tolerances";
     return out;
@@ -221,9 +241,9 @@ class ShapedSolve {
       const double* p = x.data() + kPerAxis * k;
       ShapedStep s;
       s.ramp_s = ramp_s_;
-      s.first_level = std::clamp(p[0], 0.0, 1.5);
+      s.first_level = std::clamp(p[0], 0.0, 1.0);
       s.first_s = std::max(p[1], ramp_s_);
-      s.last_level = std::clamp(p[2], 0.0, 1.5);
+      s.last_level = std::clamp(p[2], 0.0, 1.0);
       s.last_s = std::max(p[3], ramp_s_);
       s.distance = p[4];
       const double fit = std::abs(s.distance) /
@@ -255,7 +275,7 @@ class ShapedSolve {
     end.cable_m = r_.end.cable_m + (cable_m - r_.start.cable_m);
     MetricsSpec spec = make_metrics_spec(r_.model, plan.duration_s(), end,
                                          r_.residual_tolerance_pct, r_.position_tolerance_rad,
-                                         r_.cable_tolerance_m);
+                                         r_.cable_tolerance_m, window_periods_);
     spec.hold_from_s = spec.command_end_s + pendulum_period_s(r_.model.geometry,
                                                               std::max(start.cable_m, end.cable_m));
     const JointCommands commands = plan.commands();
@@ -277,7 +297,12 @@ class ShapedSolve {
     const ManeuverPlan plan = plan_at(x, fraction);
     const int axes = static_cast<int>(active_.size());
     const int per_cable = 2 * kSwingSamples + 2 * axes;
-    residuals->resize(per_cable * static_cast<int>(cables_.size()) + axes + 1);
+    residuals->resize(per_cable * static_cast<int>(cables_.size()) + axes + 2);
+    // The continuation's pinned duration (shorten()); zero while none is pinned.
+    (*residuals)(residuals->size() - axes - 2) =
+        pinned_duration_s_ ? kPinWeight * (plan.duration_s() - *pinned_duration_s_) /
+                                 (kDurationResolution_s)
+                           : 0.0;
     // Weak pulls towards the fastest coast and the shortest hold: among plans that meet the
     // tolerances, the solve prefers the shorter.
     for (int k = 0; k < axes; ++k) {
@@ -308,10 +333,14 @@ class ShapedSolve {
         const int i = active_[k];
         const double target = joint_value(r_.end, static_cast<Axis>(i)) +
                               (i == static_cast<int>(Axis::hoist) ? target_shift : 0.0);
-        const double mid = 0.5 * (f.joint_at_hold[i] + f.joint_at_end[i]) - target;
         // The joint must hold: centred on its target, and not creeping across the window (the
-        // servos' position loops move a joint left behind its command long after tf).
-        const double creep = 0.5 * (f.joint_at_end[i] - f.joint_at_hold[i]);
+        // servos' position loops move a joint left behind its command long after tf). A
+        // screening window's creep is extrapolated linearly to the full window: exact for the
+        // slew's slow mode, an overestimate for the faster luff and hoist.
+        const double creep_to_end =
+            (f.joint_at_end[i] - f.joint_at_hold[i]) * creep_extrapolation(cables_[c]);
+        const double mid = f.joint_at_hold[i] + 0.5 * creep_to_end - target;
+        const double creep = 0.5 * creep_to_end;
         (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k)) = mid / axes_[i].tolerance;
         (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k) + 1) =
             creep / axes_[i].tolerance;
@@ -319,6 +348,17 @@ class ShapedSolve {
       *worst_ratio = std::max(*worst_ratio, constraint_ratio(f.metrics));
     }
     return true;
+  }
+
+  // Full-window creep over the flown window's, from the hold start (one longest period after
+  // tf) to each window's end (end periods after tf).
+  double creep_extrapolation(double cable_m) const {
+    const double end_cable = r_.end.cable_m + (cable_m - r_.start.cable_m);
+    const double end_period = pendulum_period_s(r_.model.geometry, end_cable);
+    const double hold = pendulum_period_s(r_.model.geometry, std::max(cable_m, end_cable));
+    const double flown = window_periods_ * end_period - hold;
+    const double full = kResidualWindowPeriods * end_period - hold;
+    return flown > 0.0 ? full / flown : 1.0;
   }
 
   double constraint_ratio(const ManeuverMetrics& m) const {
@@ -349,19 +389,66 @@ class ShapedSolve {
     return true;
   }
 
+  // The solve finds a plan that meets the tolerances, not the shortest one: a continuation pins
+  // the duration a step below the last accepted plan and solves again from it (the Jacobian
+  // carried along), accepting plans that keep kShortenedRatio of margin; the step grows on
+  // success and halves on failure down to kDurationResolution_s. Leaves the shortest accepted
+  // plan in x. False when an evaluation was refused.
+  bool shorten(std::vector<double>& x, double fraction, double* ratio, Eigen::MatrixXd* J) {
+    const double period = longest_period_s(r_);
+    double step = kFirstShorteningStep * period;
+    double duration = plan_at(x, fraction).duration_s();
+    while (step >= kDurationResolution_s) {
+      pinned_duration_s_ = duration - step;
+      std::vector<double> trial = x;
+      double trial_ratio = kInfeasible;
+      Eigen::MatrixXd trial_J = *J;
+      if (!solve(trial, fraction, kShortenedRatio, &trial_ratio, &trial_J)) return false;
+      const double trial_duration = plan_at(trial, fraction).duration_s();
+      if (trial_ratio <= kShortenedRatio && trial_duration < duration) {
+        x = trial;
+        *ratio = trial_ratio;
+        *J = trial_J;
+        duration = trial_duration;
+        step *= 1.5;
+      } else {
+        step *= 0.5;
+      }
+    }
+    pinned_duration_s_.reset();
+    return true;
+  }
+
   // Damped Gauss-Newton (Levenberg-Marquardt) on the residuals with Broyden updates of the
-  // Jacobian between finite-difference ones. Leaves the best point in x and its worst ratio.
-  // False when an evaluation was refused.
-  bool solve(std::vector<double>& x, double fraction, double* best_ratio) {
-    swing_allowance_rad_.assign(cables_.size(), 0.0);
+  // Jacobian between finite-difference ones, from *J when it is given. Stops once the worst
+  // ratio (on the screening window) is at most target_ratio; leaves the last accepted point in
+  // x and its worst ratio on the full window. False when an evaluation was refused.
+  bool solve(std::vector<double>& x, double fraction, double target_ratio, double* best_ratio,
+             Eigen::MatrixXd* jacobian_io) {
+    // Trials fly the screening window; the point the solve ends at, the full one.
+    window_periods_ = kScreenPeriods;
+    if (!iterate(x, fraction, target_ratio, best_ratio, jacobian_io)) return false;
+    window_periods_ = kResidualWindowPeriods;
+    Eigen::VectorXd full;
+    return evaluate(x, fraction, &full, best_ratio);
+  }
+
+  bool iterate(std::vector<double>& x, double fraction, double target_ratio, double* best_ratio,
+               Eigen::MatrixXd* jacobian_io) {
     Eigen::VectorXd r;
     double ratio = 0.0;
     if (!evaluate(x, fraction, &r, &ratio)) return false;
     *best_ratio = ratio;
-    Eigen::MatrixXd J;
+    Eigen::MatrixXd& J = *jacobian_io;
     bool fresh = false;
     double damping = 1e-3;
-    for (int it = 0; it < kMaxIterations && *best_ratio > kTargetRatio; ++it) {
+    const auto done = [&] {
+      return *best_ratio <= target_ratio &&
+             (!pinned_duration_s_ ||
+              std::abs(plan_at(x, fraction).duration_s() - *pinned_duration_s_) <=
+                  0.5 * kDurationResolution_s);
+    };
+    for (int it = 0; it < kMaxIterations && !done(); ++it) {
       if (!fresh && J.size() == 0) {
         if (!jacobian(x, fraction, r, &J)) return false;
         fresh = true;
@@ -401,7 +488,9 @@ class ShapedSolve {
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
   double ramp_s_{kMinRamp_s};
-  std::vector<double> swing_allowance_rad_;
+  std::vector<double> swing_allowance_rad_;  // per design cable, from the seed's swing peak
+  std::optional<double> pinned_duration_s_;
+  double window_periods_{kResidualWindowPeriods};  // residual window of the next flights
 };
 
 }  // namespace
