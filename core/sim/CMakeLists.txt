@@ -10,6 +10,7 @@ swingfree_core_room(sim
     src/shaped_step.cpp
     src/payload.cpp
     src/simulator.cpp
+    src/simulation_stepper.cpp
     src/sensor_stage.cpp
     src/payload_replay.cpp
     src/nlopt_local.cpp

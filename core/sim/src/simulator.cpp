@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "resumable_run.hpp"
 #include "rk4.hpp"
 #include "sensor_stage.hpp"
 #include "swingfree/sim/payload.hpp"
@@ -270,78 +271,130 @@ std::vector<double> command_knots(const JointCommands& commands, const RunDynami
   return knots;
 }
 
+// The integration of one run, resumable: it holds the state at the sample it has reached and
+// steps on to a later sample with the commands known by then. simulate() runs it in one go; a
+// SimulationStepper in chunks, with the commands growing by each chunk. Both take the same steps
+// (every boundary on a sample or a knot), so a run in chunks gives the bits of the one-shot run.
 template <StateLayout kLayout>
-SimulationStatus integrate(const RunDynamics& dyn, const CraneModel& model,
-                           const JointCommands& commands, const StartConfiguration& start,
-                           const SimulationOptions& options, SampleSink& sink) {
+class Integration final : public detail::ResumableRun {
+ public:
   using State = typename Layout<kLayout>::State;
-  constexpr int kSwingBase = Layout<kLayout>::kSwingBase;
-  const double sample_dt = 1.0 / options.sample_hz;
-  const double h_nominal = sample_dt / std::ceil(sample_dt / options.max_step_s - 1e-9);
-  const std::size_t n_samples =
-      static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9)) + 1;
-  // Step boundaries closer than this to a sample or knot are merged with it.
-  const double merge_s = 1e-9;
+  static constexpr int kSwingBase = Layout<kLayout>::kSwingBase;
 
-  State x{};
-  const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
-  x[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
-  x[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
-  // A run starts at rest: a lagged command starts from the conditioned zero command.
-  if constexpr (kLayout == StateLayout::full) {
-    for (int a = 0; a < kAxisCount; ++a) {
-      const AxisEffects& e = model.effects.axis[a];
-      if (e.lag_s > 0.0) x[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+  Integration(const CraneModel& model, const StartConfiguration& start, double sample_hz,
+              double max_step_s)
+      : dyn_(model, start), sample_hz_(sample_hz) {
+    const double sample_dt = 1.0 / sample_hz;
+    h_nominal_ = sample_dt / std::ceil(sample_dt / max_step_s - 1e-9);
+    const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
+    x_[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
+    x_[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
+    // A run starts at rest: a lagged command starts from the conditioned zero command.
+    if constexpr (kLayout == StateLayout::full) {
+      for (int a = 0; a < kAxisCount; ++a) {
+        const AxisEffects& e = model.effects.axis[a];
+        if (e.lag_s > 0.0) x_[kAxisStates * a + kLaggedRate] = condition(e, 0.0, 0.0).rate;
+      }
     }
   }
 
-  if (!sink.on_sample(dyn.sample<kLayout>(0.0, x, commands))) return SimulationStatus::stopped;
+  std::size_t sample_index() const override { return k_; }
 
-  const std::vector<double> knots = command_knots(commands, dyn, options.duration_s);
-  std::size_t next_knot = 0;
-  double t = 0.0;
-  for (std::size_t k = 1; k < n_samples;) {
-    const double t_sample = static_cast<double>(k) / options.sample_hz;
-    while (next_knot < knots.size() && knots[next_knot] <= t + merge_s) ++next_knot;
-    const bool knot_first = next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
-    const double t_stop = knot_first ? knots[next_knot] : t_sample;
+  Sample current(const JointCommands& commands) const override {
+    return dyn_.template sample<kLayout>(t_, x_, commands);
+  }
 
-    // Within [t, t_stop] every axis sees one linear piece of its command.
-    const double t_mid = 0.5 * (t + t_stop);
+  // Steps from the current sample to sample k_end, delivering the samples strictly between and,
+  // if deliver_end, k_end itself.
+  SimulationStatus step_to(const JointCommands& commands, std::size_t k_end, bool deliver_end,
+                           SampleSink& sink) override {
+    if (diverged_) return SimulationStatus::diverged;
+    const double t_end = static_cast<double>(k_end) / sample_hz_;
+    // Step boundaries closer than this to a sample or knot are merged with it.
+    const double merge_s = 1e-9;
+    const std::vector<double> knots = command_knots(commands, dyn_, t_end);
+    std::size_t next_knot = 0;
+    for (std::size_t k = k_ + 1; k <= k_end;) {
+      const double t_sample = static_cast<double>(k) / sample_hz_;
+      while (next_knot < knots.size() && knots[next_knot] <= t_ + merge_s) ++next_knot;
+      const bool knot_first = next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
+      const double t_stop = knot_first ? knots[next_knot] : t_sample;
+      step(commands, t_stop);
+      if (!all_finite(x_)) {
+        diverged_ = true;
+        return SimulationStatus::diverged;
+      }
+      if (knot_first) {
+        ++next_knot;
+        continue;
+      }
+      k_ = k;
+      if ((k < k_end || deliver_end) && !sink.on_sample(current(commands))) {
+        return SimulationStatus::stopped;
+      }
+      ++k;
+    }
+    return SimulationStatus::completed;
+  }
+
+ private:
+  // Within [t_, t_stop] every axis sees one linear piece of its command.
+  void step(const JointCommands& commands, double t_stop) {
+    const double t_mid = 0.5 * (t_ + t_stop);
     RateSegment seg[kAxisCount];
-    for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn.delayed_segment(commands, a, t_mid);
+    for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn_.delayed_segment(commands, a, t_mid);
     const auto derivative = [&](double ts, const State& xs, State& dxs) {
-      dyn.derivative<kLayout>(ts, xs, seg, dxs);
+      dyn_.template derivative<kLayout>(ts, xs, seg, dxs);
     };
-    const int n_steps = std::max(1, static_cast<int>(std::ceil((t_stop - t) / h_nominal - 1e-6)));
-    const double h = (t_stop - t) / n_steps;
+    const int n_steps =
+        std::max(1, static_cast<int>(std::ceil((t_stop - t_) / h_nominal_ - 1e-6)));
+    const double h = (t_stop - t_) / n_steps;
     for (int i = 0; i < n_steps; ++i) {
-      detail::rk4_step(derivative, t + i * h, h, x);
-      if constexpr (kLayout == StateLayout::full) dyn.constrain(x);
+      detail::rk4_step(derivative, t_ + i * h, h, x_);
+      if constexpr (kLayout == StateLayout::full) dyn_.constrain(x_);
     }
-    t = t_stop;
-    if (!all_finite(x)) return SimulationStatus::diverged;
-
-    if (knot_first) {
-      ++next_knot;
-      continue;
-    }
-    if (!sink.on_sample(dyn.sample<kLayout>(t, x, commands))) return SimulationStatus::stopped;
-    ++k;
+    t_ = t_stop;
   }
-  return SimulationStatus::completed;
+
+  RunDynamics dyn_;
+  double sample_hz_;
+  double h_nominal_{0.0};
+  State x_{};
+  double t_{0.0};        // time of x_: the sample k_ once a chunk is done
+  std::size_t k_{0};     // the sample reached
+  bool diverged_{false};
+};
+
+template <StateLayout kLayout>
+SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
+                           const StartConfiguration& start, const SimulationOptions& options,
+                           SampleSink& sink) {
+  Integration<kLayout> run(model, start, options.sample_hz, options.max_step_s);
+  if (!sink.on_sample(run.current(commands))) return SimulationStatus::stopped;
+  const std::size_t last_sample =
+      static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9));
+  return run.step_to(commands, last_sample, true, sink);
 }
 
 SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
                            const StartConfiguration& start, const SimulationOptions& options,
                            SampleSink& sink) {
-  const RunDynamics dyn(model, start);
-  return dyn.no_drive_effects()
-             ? integrate<StateLayout::compact>(dyn, model, commands, start, options, sink)
-             : integrate<StateLayout::full>(dyn, model, commands, start, options, sink);
+  return RunDynamics(model, start).no_drive_effects()
+             ? integrate<StateLayout::compact>(model, commands, start, options, sink)
+             : integrate<StateLayout::full>(model, commands, start, options, sink);
 }
 
 }  // namespace
+
+std::unique_ptr<detail::ResumableRun> detail::make_resumable_run(const CraneModel& model,
+                                                                 const StartConfiguration& start,
+                                                                 double sample_hz,
+                                                                 double max_step_s) {
+  if (RunDynamics(model, start).no_drive_effects()) {
+    return std::make_unique<Integration<StateLayout::compact>>(model, start, sample_hz, max_step_s);
+  }
+  return std::make_unique<Integration<StateLayout::full>>(model, start, sample_hz, max_step_s);
+}
 
 SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,
                           const StartConfiguration& start, const SimulationOptions& options,

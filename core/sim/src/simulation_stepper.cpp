@@ -1,0 +1,69 @@
+#include "swingfree/sim/simulation_stepper.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "resumable_run.hpp"
+#include "sensor_stage.hpp"
+
+namespace swingfree {
+
+SimulationStepper::SimulationStepper(const CraneModel& model, const StartConfiguration& start,
+                                     double sample_hz, double max_step_s)
+    : model_(std::make_unique<CraneModel>(model)), sample_hz_(sample_hz) {
+  if (!(sample_hz > 0.0) || !(max_step_s > 0.0)) {
+    throw std::invalid_argument("SimulationStepper: sample_hz and max_step_s must be > 0");
+  }
+  for (const AxisEffects& e : model_->effects.axis) {
+    max_delay_s_ = std::max(max_delay_s_, e.transport_delay_s);
+  }
+  run_ = detail::make_resumable_run(*model_, start, sample_hz, max_step_s);
+  if (detail::has_sensor_effects(model_->effects)) {
+    sensor_ = std::make_unique<detail::SensorStage>(model_->effects, sample_hz, relay_);
+  }
+}
+
+SimulationStepper::~SimulationStepper() = default;
+
+std::size_t SimulationStepper::sample_index() const { return run_->sample_index(); }
+
+// The held pieces as knots: two per piece, so that neighbours meet in a jump, exactly as a
+// command CSV with one row at each end of each piece spells them.
+JointCommands SimulationStepper::commands() const {
+  JointCommands out;
+  for (int a = 0; a < kAxisCount; ++a) {
+    std::vector<double> t, rate;
+    t.reserve(2 * pieces_.size());
+    rate.reserve(2 * pieces_.size());
+    for (const HeldPiece& p : pieces_) {
+      t.push_back(static_cast<double>(p.k0) / sample_hz_);
+      t.push_back(static_cast<double>(p.k1) / sample_hz_);
+      rate.push_back(p.rate[a]);
+      rate.push_back(p.rate[a]);
+    }
+    out.axis[a] = RateProfile(std::move(t), std::move(rate));
+  }
+  return out;
+}
+
+SimulationStatus SimulationStepper::advance(const std::array<double, kAxisCount>& rates,
+                                            std::size_t n_samples, SampleSink& sink) {
+  const std::size_t k0 = run_->sample_index();
+  if (n_samples == 0) return SimulationStatus::completed;
+  pieces_.push_back({k0, k0 + n_samples, rates});
+  // Pieces over before the reached time minus the longest delay no step can see any more.
+  const double t_seen = static_cast<double>(k0) / sample_hz_ - max_delay_s_ - 1.0 / sample_hz_;
+  while (pieces_.size() > 1 && static_cast<double>(pieces_.front().k1) / sample_hz_ < t_seen) {
+    pieces_.pop_front();
+  }
+  const JointCommands commands = this->commands();
+  relay_.target = &sink;
+  SampleSink& first = sensor_ ? static_cast<SampleSink&>(*sensor_) : relay_;
+  if (!first.on_sample(run_->current(commands))) return SimulationStatus::stopped;
+  return run_->step_to(commands, k0 + n_samples, false, first);
+}
+
+Sample SimulationStepper::current() const { return run_->current(commands()); }
+
+}  // namespace swingfree
