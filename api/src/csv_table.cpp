@@ -78,7 +78,7 @@ std::string column_list(std::span<const std::string_view> columns) {
 
 std::vector<std::vector<double>> read_timed_csv(std::istream& in,
                                                 std::span<const std::string_view> columns,
-                                                std::string_view what) {
+                                                std::string_view what, bool steps) {
   std::string line;
   std::size_t line_number = 0;
   if (!next_line(in, line, line_number)) {
@@ -133,6 +133,16 @@ std::vector<std::vector<double>> read_timed_csv(std::istream& in,
       throw InputError(error_code::out_of_range,
                        "time must be >= 0 s, got " + format_number(t_now),
                        cell_path(line_number, "t"));
+    }
+    const std::size_t n = t.size();
+    if (steps && n > 1 && t_now == t[n - 2]) {
+      if (n > 2 && t[n - 3] == t_now) {
+        throw InputError(error_code::invalid_csv,
+                         "a third row at " + format_number(t_now) +
+                             " s: two rows at one time make a step, a third has no meaning",
+                         cell_path(line_number, "t"));
+      }
+      continue;
     }
     if (t.size() > 1 && !(t_now > t[t.size() - 2])) {
       throw InputError(error_code::invalid_csv,

@@ -63,7 +63,7 @@ void write_command_csv(std::ostream& out, std::span<const double> t_s,
 
 JointCommands read_command_csv(std::istream& in) {
   const std::span<const std::string_view> columns(kRunLogColumns.data(), 4);
-  std::vector<std::vector<double>> values = detail::read_timed_csv(in, columns, "command file");
+  std::vector<std::vector<double>> values = detail::read_timed_csv(in, columns, "command file", true);
   JointCommands commands;
   for (int a = 0; a < kAxisCount; ++a) {
     commands.axis[a] = RateProfile(values[0], to_core(std::move(values[1 + a]), 1 + a));

@@ -25,6 +25,15 @@ RunLogColumns run_log_from(const std::string& text) {
   return read_run_log_csv(in);
 }
 
+TEST(CommandCsv, TwoRowsAtOneTimeMakeAStep) {
+  // A piecewise-constant history: the rate jumps from 1 to 3 deg/s at 0.5 s.
+  const JointCommands c = commands_from(kCommandHeader + "0,1,0,0\n0.5,1,0,0\n0.5,3,0,0\n1,3,0,0\n");
+  EXPECT_NEAR(c.of(Axis::slew).rate_at(0.25), 1 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(c.of(Axis::slew).rate_at(0.5), 3 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(c.of(Axis::slew).rate_at(0.75), 3 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(c.of(Axis::slew).integral_to(1.0), 2 * kRadPerDeg, 1e-15);
+}
+
 TEST(CommandCsv, ColumnsInAnyOrderUnitsAndInterpolation) {
   // Extra columns are ignored; rates in deg/s (slew, luff) and m/s (hoist).
   const JointCommands c = commands_from(
@@ -65,8 +74,8 @@ TEST(CommandCsv, Errors) {
                      "5 cells, expected 4");
   EXPECT_INPUT_ERROR(commands_from(kCommandHeader + "-0.1,0,0,0\n"), "out_of_range",
                      "line 2, column t", "time must be >= 0 s, got -0.1");
-  EXPECT_INPUT_ERROR(commands_from(kCommandHeader + "0,0,0,0\n0.2,0,0,0\n\n0.2,0,0,0\n"),
-                     "invalid_csv", "line 5, column t", "0.2 s follows 0.2 s");
+  EXPECT_INPUT_ERROR(commands_from(kCommandHeader + "0,0,0,0\n0.2,0,0,0\n\n0.2,1,0,0\n0.2,2,0,0\n"),
+                     "invalid_csv", "line 6, column t", "a third row at 0.2 s");
   EXPECT_INPUT_ERROR(commands_from(kCommandHeader + "0,0,0,0\n0.2,0,0,0\n0.1,0,0,0\n"),
                      "invalid_csv", "line 4, column t", "time must increase");
   EXPECT_INPUT_ERROR(commands_from("t,cmd_slew_rate,cmd_luff_rate,t,cmd_hoist_rate\n0,0,0,0,0\n"),
