@@ -313,8 +313,193 @@ paths:
           content:
             application/yaml:
               schema: {type: string}
+  /v1/sessions:
+    post:
+      summary: Start a live session
+      description: >
+        A crane driven live by a trainee: the same simulator as every run, advanced chunk by
+        chunk from where it was. Sessions live in memory, end after --session-idle-timeout
+        seconds unused, and are bounded by --max-sessions.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [start]
+              additionalProperties: false
+              properties:
+                model:
+                  oneOf:
+                    - {type: string}
+                    - {type: object}
+                start: {$ref: '#/components/schemas/Configuration'}
+                sample_hz: {type: number, minimum: 1, maximum: 1000, default: 100}
+      responses:
+        '201':
+          description: The session; `Location` is its URL.
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [id, url, sample_hz, state]
+                properties:
+                  id: {type: string}
+                  url: {type: string}
+                  sample_hz: {type: number}
+                  state: {$ref: '#/components/schemas/SessionState'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '503':
+          description: Every session slot is in use; `Retry-After` says when one frees.
+          headers:
+            Retry-After: {schema: {type: integer}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /v1/sessions/{id}:
+    get:
+      summary: A session's state and whole history
+      description: >
+        The history holds the samples from t = 0 up to, not including, the reached time (whose
+        sample needs the next rates). With `Accept: text/csv` / `format=csv` the run-log CSV.
+      parameters:
+        - {$ref: '#/components/parameters/SessionId'}
+        - name: format
+          in: query
+          required: false
+          schema: {type: string, enum: [json, csv], default: json}
+      responses:
+        '200':
+          description: The session.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [id, url, model, start, sample_hz, status, state, samples, run]
+                properties:
+                  id: {type: string}
+                  url: {type: string}
+                  model: {description: the model as given at creation}
+                  start: {$ref: '#/components/schemas/Configuration'}
+                  sample_hz: {type: number}
+                  status: {type: string, enum: [running, diverged]}
+                  state: {$ref: '#/components/schemas/SessionState'}
+                  samples: {type: integer}
+                  run: {$ref: '#/components/schemas/RunColumns'}
+            text/csv:
+              schema: {type: string}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+    delete:
+      summary: End a session
+      parameters:
+        - {$ref: '#/components/parameters/SessionId'}
+      responses:
+        '204': {description: Ended.}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /v1/sessions/{id}/advance:
+    post:
+      summary: Hold joint rates for a while
+      description: >
+        The rates are held for duration_s, a whole number of sample intervals of at most 1 s; the
+        crane, servos included, continues from where it was. A session driven step by step gives
+        the run that /v1/simulate gives for the same piecewise-constant command history.
+      parameters:
+        - {$ref: '#/components/parameters/SessionId'}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [duration_s]
+              additionalProperties: false
+              properties:
+                duration_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+                slew_rate: {type: number, minimum: -360, maximum: 360, default: 0, description: deg/s}
+                luff_rate: {type: number, minimum: -360, maximum: 360, default: 0, description: deg/s}
+                hoist_rate: {type: number, minimum: -10, maximum: 10, default: 0, description: m/s}
+      responses:
+        '200':
+          description: The state reached and the new samples, from the first new one.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status, state, samples, run]
+                properties:
+                  status: {type: string, enum: [running, diverged]}
+                  state: {$ref: '#/components/schemas/SessionState'}
+                  samples: {type: integer}
+                  run: {$ref: '#/components/schemas/RunColumns'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /v1/sessions/{id}/score:
+    post:
+      summary: Score a session against a target end, beside the optimal maneuver
+      description: >
+        The trainee's settle time (swing and joints within the tolerances min_time uses), residual
+        swing and joint error, and the same figures of the maneuver POST /v1/maneuvers gives for
+        the session's start, model and this end (objective and options as there). When that
+        maneuver is not computed yet, `optimal` says so with its job; score again once it is done.
+      parameters:
+        - {$ref: '#/components/parameters/SessionId'}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [end]
+              additionalProperties: false
+              properties:
+                end: {$ref: '#/components/schemas/Configuration'}
+                objective: {type: string}
+                options: {type: object}
+      responses:
+        '200':
+          description: The score.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [end, tolerances, trainee, optimal]
+                properties:
+                  end: {$ref: '#/components/schemas/Configuration'}
+                  tolerances:
+                    type: object
+                    properties:
+                      residual_pct: {type: number}
+                      position_deg: {type: number}
+                      cable_m: {type: number}
+                  trainee: {$ref: '#/components/schemas/ScoreFigures'}
+                  optimal:
+                    description: >
+                      ready true: ScoreFigures plus maneuver_url; ready false: job_url, job and a
+                      message.
+                    type: object
+                    required: [ready]
+                    properties:
+                      ready: {type: boolean}
+                      maneuver_url: {type: string}
+                      job_url: {type: string}
+                      job: {$ref: '#/components/schemas/Job'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '503':
+          description: The optimal maneuver needs a job and the queue is full.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
 components:
   parameters:
+    SessionId:
+      name: id
+      in: path
+      required: true
+      schema: {type: string}
     JobId:
       name: id
       in: path
@@ -340,6 +525,37 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
   schemas:
+    SessionState:
+      type: object
+      required: [t, slew, luff, hoist, swing_tangential, swing_radial]
+      description: s, deg, deg, m, deg, deg (the swing as integrated, before sensor effects)
+      properties:
+        t: {type: number}
+        slew: {type: number}
+        luff: {type: number}
+        hoist: {type: number}
+        swing_tangential: {type: number}
+        swing_radial: {type: number}
+    RunColumns:
+      type: object
+      description: >
+        t, cmd_slew_rate, cmd_luff_rate, cmd_hoist_rate, slew, luff, hoist, swing_tangential,
+        swing_radial; each an array (s, deg/s, deg/s, m/s, deg, deg, m, deg, deg)
+    ScoreFigures:
+      type: object
+      properties:
+        command_end_s: {type: number, description: end of the last non-zero command}
+        window_end_s: {type: number, description: end of the samples measured}
+        settle_time_s: {type: [number, "null"], description: null when not settled in the window}
+        residual_amplitude_tangential_deg: {type: [number, "null"]}
+        residual_amplitude_radial_deg: {type: [number, "null"]}
+        residual_cost_deg_s: {type: [number, "null"]}
+        final_joint_error:
+          type: object
+          properties:
+            slew_deg: {type: number}
+            luff_deg: {type: number}
+            hoist_m: {type: number}
     Error:
       type: object
       required: [error]

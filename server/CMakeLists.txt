@@ -29,6 +29,12 @@ add_library(swingfree_server_lib
   src/optimizer_solver.cpp
   src/diagnosis_jobs.cpp
   src/simulate_endpoint.cpp
+  src/run_columns.cpp
+  src/session.cpp
+  src/session_store.cpp
+  src/session_score.cpp
+  src/session_routes.cpp
+  src/web_root.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 add_library(swingfree::server ALIAS swingfree_server_lib)
@@ -40,3 +46,9 @@ target_link_libraries(swingfree_server_lib
 
 add_executable(swingfree-server src/main.cpp)
 target_link_libraries(swingfree-server PRIVATE swingfree_server_lib PkgConfig::HTTPLIB)
+
+# The web frontend's folder in the build tree (clients/web copies it there) and once installed.
+include(GNUInstallDirs)
+target_compile_definitions(swingfree_server_lib PRIVATE
+  SWINGFREE_WEB_BUILD_DIR="${PROJECT_BINARY_DIR}/clients/web/www"
+  SWINGFREE_WEB_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/swingfree/web")

@@ -34,6 +34,11 @@ Handler handler_for(RouteId id, const http::Services& s) {
     case RouteId::readyz: return http::readyz(s);
     case RouteId::metrics: return http::metrics(s);
     case RouteId::openapi: return http::openapi();
+    case RouteId::create_session: return http::create_session(s);
+    case RouteId::get_session: return http::get_session(s);
+    case RouteId::delete_session: return http::delete_session(s);
+    case RouteId::advance_session: return http::advance_session(s);
+    case RouteId::score_session: return http::score_session(s);
   }
   return {};
 }
@@ -76,7 +81,7 @@ httplib::Server::HandlerResponse on_error(const httplib::Request& req, httplib::
 }  // namespace
 
 void HttpApi::install(httplib::Server& server) {
-  const http::Services services{store_, jobs_, solver_, metrics_};
+  const http::Services services{store_, jobs_, solver_, metrics_, sessions_};
   for (const Route& route : routes()) {
     Handler labelled = [label = &route.path_template, h = handler_for(route.id, services)](
                            const httplib::Request& req, httplib::Response& res) {

@@ -15,6 +15,7 @@
 #include "swingfree/server/job_service.hpp"
 #include "swingfree/server/maneuver_solver.hpp"
 #include "swingfree/server/metrics.hpp"
+#include "swingfree/server/session_store.hpp"
 #include "swingfree/storage/maneuver_store.hpp"
 
 namespace swingfree::server::http {
@@ -27,6 +28,7 @@ struct Services {
   JobService& jobs;
   ManeuverSolver& solver;
   Metrics& metrics;
+  SessionStore& sessions;
 };
 
 using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;

@@ -13,12 +13,15 @@
 #include "swingfree/server/diagnosis_jobs.hpp"
 #include "swingfree/server/http_api.hpp"
 #include "swingfree/server/server_config.hpp"
+#include "swingfree/server/session_store.hpp"
 #include "swingfree/server/solver_registry.hpp"
+#include "swingfree/server/web_root.hpp"
 
 namespace {
 
-// HTTP connections served at once: keep-alive clients each hold a thread, and `?wait=` blocks one.
-constexpr std::size_t kHttpThreads = 32;
+// HTTP connections served at once: keep-alive clients each hold a thread (a trainee's live
+// session keeps one open), and `?wait=` blocks one.
+constexpr std::size_t kHttpThreads = 96;
 
 int run(const swingfree::server::ServerConfig& config) {
   namespace fs = std::filesystem;
@@ -40,8 +43,17 @@ int run(const swingfree::server::ServerConfig& config) {
   http.set_keep_alive_max_count(10000);
   // Without TCP_NODELAY, Nagle's algorithm and delayed ACKs add ~40 ms to small responses.
   http.set_tcp_nodelay(true);
-  swingfree::server::HttpApi api(store, jobs, solver, metrics);
+  swingfree::server::SessionStore sessions({config.max_sessions, config.session_idle_timeout_s});
+  swingfree::server::HttpApi api(store, jobs, solver, metrics, sessions);
   api.install(http);
+  const std::string web_root = swingfree::server::resolve_web_root(config.web_root);
+  if (!web_root.empty()) {
+    http.set_mount_point("/", web_root);
+  } else if (!config.web_root.empty()) {
+    std::fprintf(stderr, "swingfree-server: --web-root %s has no index.html\n",
+                 config.web_root.c_str());
+    return 2;
+  }
 
   const int port = config.port == 0 ? http.bind_to_any_port(config.host)
                                     : (http.bind_to_port(config.host, config.port) ? config.port : -1);
@@ -65,8 +77,9 @@ int run(const swingfree::server::ServerConfig& config) {
   });
   signals.detach();
 
-  std::printf("listening on %s:%d (solver %s, %zu workers, db %s)\n", config.host.c_str(), port,
-              solver.version().c_str(), workers, config.db_path.c_str());
+  std::printf("listening on %s:%d (solver %s, %zu workers, db %s, web %s)\n", config.host.c_str(),
+              port, solver.version().c_str(), workers, config.db_path.c_str(),
+              web_root.empty() ? "none" : web_root.c_str());
   std::fflush(stdout);
   const bool ok = http.listen_after_bind();
   jobs.stop();

@@ -34,7 +34,8 @@ Handler readyz(const Services& s) {
 
 Handler metrics(const Services& s) {
   return [s](const httplib::Request&, httplib::Response& res) {
-    res.set_content(s.metrics.render(s.jobs.queue_depth(), s.jobs.running_jobs()),
+    res.set_content(s.metrics.render(s.jobs.queue_depth(), s.jobs.running_jobs()) +
+                        s.sessions.render_metrics(),
                     "text/plain; version=0.0.4");
   };
 }

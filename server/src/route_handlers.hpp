@@ -21,6 +21,14 @@ Handler cancel_job(const Services& s);
 // simulate_route.cpp: POST /v1/simulate.
 Handler simulate();
 
+// session_routes.cpp: POST /v1/sessions, GET and DELETE /v1/sessions/{id},
+// POST /v1/sessions/{id}/advance and /score.
+Handler create_session(const Services& s);
+Handler get_session(const Services& s);
+Handler delete_session(const Services& s);
+Handler advance_session(const Services& s);
+Handler score_session(const Services& s);
+
 // operation_routes.cpp: GET /v1/models, /healthz, /readyz, /metrics, /v1/openapi.yaml.
 Handler list_models();
 Handler healthz();

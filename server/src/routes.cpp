@@ -17,6 +17,11 @@ const std::vector<Route>& routes() {
       {RouteId::readyz, "GET", "/readyz", "/readyz"},
       {RouteId::metrics, "GET", "/metrics", "/metrics"},
       {RouteId::openapi, "GET", "/v1/openapi.yaml", "/v1/openapi.yaml"},
+      {RouteId::create_session, "POST", "/v1/sessions", "/v1/sessions"},
+      {RouteId::get_session, "GET", "/v1/sessions/{id}", "/v1/sessions/([^/]+)"},
+      {RouteId::delete_session, "DELETE", "/v1/sessions/{id}", "/v1/sessions/([^/]+)"},
+      {RouteId::advance_session, "POST", "/v1/sessions/{id}/advance", "/v1/sessions/([^/]+)/advance"},
+      {RouteId::score_session, "POST", "/v1/sessions/{id}/score", "/v1/sessions/([^/]+)/score"},
   };
   return table;
 }

@@ -40,6 +40,18 @@ double parse_seconds(const std::string& value, const std::string& source) {
   return v;
 }
 
+// Setters of a count within [lo, hi] and of a positive number of seconds.
+auto count_into(std::size_t ServerConfig::*field, long long lo, long long hi) {
+  return [field, lo, hi](ServerConfig& c, const std::string& v, const std::string& source) {
+    c.*field = static_cast<std::size_t>(parse_integer(v, source, lo, hi));
+  };
+}
+auto seconds_into(double ServerConfig::*field) {
+  return [field](ServerConfig& c, const std::string& v, const std::string& source) {
+    c.*field = parse_seconds(v, source);
+  };
+}
+
 std::vector<OptionSpec> option_specs(const std::vector<std::string>& solver_names) {
   return {
       {"--host", "SWINGFREE_HOST",
@@ -56,18 +68,9 @@ std::vector<OptionSpec> option_specs(const std::vector<std::string>& solver_name
          if (v.empty()) throw ConfigError(source + ": the database path must not be empty");
          c.db_path = v;
        }},
-      {"--workers", "SWINGFREE_WORKERS",
-       [](ServerConfig& c, const std::string& v, const std::string& source) {
-         c.workers = static_cast<std::size_t>(parse_integer(v, source, 1, 256));
-       }},
-      {"--queue-limit", "SWINGFREE_QUEUE_LIMIT",
-       [](ServerConfig& c, const std::string& v, const std::string& source) {
-         c.queue_limit = static_cast<std::size_t>(parse_integer(v, source, 0, 1000000));
-       }},
-      {"--job-timeout", "SWINGFREE_JOB_TIMEOUT",
-       [](ServerConfig& c, const std::string& v, const std::string& source) {
-         c.job_timeout_s = parse_seconds(v, source);
-       }},
+      {"--workers", "SWINGFREE_WORKERS", count_into(&ServerConfig::workers, 1, 256)},
+      {"--queue-limit", "SWINGFREE_QUEUE_LIMIT", count_into(&ServerConfig::queue_limit, 0, 1000000)},
+      {"--job-timeout", "SWINGFREE_JOB_TIMEOUT", seconds_into(&ServerConfig::job_timeout_s)},
       {"--solver", "SWINGFREE_SOLVER",
        [solver_names](ServerConfig& c, const std::string& v, const std::string& source) {
          if (std::find(solver_names.begin(), solver_names.end(), v) == solver_names.end()) {
@@ -76,6 +79,14 @@ std::vector<OptionSpec> option_specs(const std::vector<std::string>& solver_name
            throw ConfigError(source + ": unknown solver '" + v + "' (known: " + known + ")");
          }
          c.solver = v;
+       }},
+      {"--max-sessions", "SWINGFREE_MAX_SESSIONS", count_into(&ServerConfig::max_sessions, 1, 10000)},
+      {"--session-idle-timeout", "SWINGFREE_SESSION_IDLE_TIMEOUT",
+       seconds_into(&ServerConfig::session_idle_timeout_s)},
+      {"--web-root", "SWINGFREE_WEB_ROOT",
+       [](ServerConfig& c, const std::string& v, const std::string& source) {
+         if (v.empty()) throw ConfigError(source + ": the web root must not be empty");
+         c.web_root = v;
        }},
   };
 }
@@ -132,6 +143,13 @@ std::string server_usage(const std::vector<std::string>& solver_names) {
          "  --solver NAME      " + solvers + ", default " +
          (solver_names.empty() ? std::string() : solver_names.front()) +
          " [SWINGFREE_SOLVER]\n"
+         "  --max-sessions N   live sessions at once before new ones get 503, default 64\n"
+         "                     [SWINGFREE_MAX_SESSIONS]\n"
+         "  --session-idle-timeout S\n"
+         "                     seconds a live session may stay unused, default 600\n"
+         "                     [SWINGFREE_SESSION_IDLE_TIMEOUT]\n"
+         "  --web-root DIR     the web frontend served at /, default the installed one\n"
+         "                     [SWINGFREE_WEB_ROOT]\n"
          "  --help             this text\n"
          "\n"
          "On start it prints 'listening on HOST:PORT' to stdout once it accepts connections.\n";

@@ -9,8 +9,8 @@
 #include "swingfree/api/model_json.hpp"
 #include "swingfree/api/run_log_csv.hpp"
 #include "swingfree/api/start_configuration.hpp"
+#include "swingfree/server/run_columns.hpp"
 #include "swingfree/sim/simulator.hpp"
-#include "swingfree/sim/units.hpp"
 
 namespace swingfree::server {
 
@@ -83,21 +83,7 @@ SimulateResponse simulate_endpoint(const json& body, bool csv) {
     api::write_run_log_csv(out, run.samples);
     return {out.str(), "text/csv"};
   }
-  json columns = json::object();
-  for (const auto name : api::kRunLogColumns) columns[std::string(name)] = json::array();
-  auto& c = columns;
-  for (const Sample& s : run.samples) {
-    c["t"].push_back(s.t_s);
-    c["cmd_slew_rate"].push_back(rad_to_deg(s.cmd_rate[0]));
-    c["cmd_luff_rate"].push_back(rad_to_deg(s.cmd_rate[1]));
-    c["cmd_hoist_rate"].push_back(s.cmd_rate[2]);
-    c["slew"].push_back(rad_to_deg(s.joint[0]));
-    c["luff"].push_back(rad_to_deg(s.joint[1]));
-    c["hoist"].push_back(s.joint[2]);
-    c["swing_tangential"].push_back(rad_to_deg(s.swing_tangential_rad));
-    c["swing_radial"].push_back(rad_to_deg(s.swing_radial_rad));
-  }
-  return {json{{"status", status}, {"samples", run.samples.size()}, {"run", columns}}.dump(),
+  return {json{{"status", status}, {"samples", run.samples.size()}, {"run", run_columns_json(run.samples)}}.dump(),
           "application/json"};
 }
 

@@ -30,3 +30,12 @@ foreach(scenario optimizer_end_to_end precompute_resume precompute_bad_grid diag
             $<TARGET_FILE:swingfree-server> $<TARGET_FILE:swingfree> ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(integration.${scenario} PROPERTIES TIMEOUT 600 LABELS integration)
 endforeach()
+
+# Live sessions: step by step equal to /v1/simulate, lifecycle, errors, limits, score.
+foreach(scenario session_equals_simulate session_lifecycle session_bad_input session_limits
+    session_score)
+  add_test(NAME integration.${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/session_scenarios.sh ${scenario}
+            $<TARGET_FILE:swingfree-server>)
+  set_tests_properties(integration.${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
+endforeach()

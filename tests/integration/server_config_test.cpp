@@ -40,6 +40,21 @@ TEST(ServerConfig, DefaultsWithTheFirstSolver) {
   EXPECT_EQ(c->solver, "optimize");
 }
 
+TEST(ServerConfig, LiveSessionLimitsAndWebRoot) {
+  const auto defaults = parse({});
+  EXPECT_EQ(defaults->max_sessions, 64u);
+  EXPECT_EQ(defaults->session_idle_timeout_s, 600.0);
+  EXPECT_EQ(defaults->web_root, "");
+  const auto c = parse({"--max-sessions", "3", "--session-idle-timeout=1.5", "--web-root", "w"},
+                       {{"SWINGFREE_MAX_SESSIONS", "7"}});
+  EXPECT_EQ(c->max_sessions, 3u);
+  EXPECT_EQ(c->session_idle_timeout_s, 1.5);
+  EXPECT_EQ(c->web_root, "w");
+  EXPECT_EQ(error_of({"--max-sessions", "0"}), "--max-sessions: '0' is not an integer in [1, 10000]");
+  EXPECT_EQ(error_of({"--session-idle-timeout", "-1"}),
+            "--session-idle-timeout: '-1' is not a positive number of seconds");
+}
+
 TEST(ServerConfig, CommandLineOverridesEnvironment) {
   const auto c = parse({"--port", "9000", "--job-timeout=2.5", "--solver", "simulate"},
                        {{"SWINGFREE_PORT", "7000"}, {"SWINGFREE_WORKERS", "3"},

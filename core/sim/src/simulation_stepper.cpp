@@ -9,6 +9,23 @@
 
 namespace swingfree {
 
+JointCommands held_rate_commands(std::span<const HeldRates> pieces, double sample_hz) {
+  JointCommands out;
+  for (int a = 0; a < kAxisCount; ++a) {
+    std::vector<double> t, rate;
+    t.reserve(2 * pieces.size());
+    rate.reserve(2 * pieces.size());
+    for (const HeldRates& p : pieces) {
+      t.push_back(static_cast<double>(p.k0) / sample_hz);
+      t.push_back(static_cast<double>(p.k1) / sample_hz);
+      rate.push_back(p.rate[a]);
+      rate.push_back(p.rate[a]);
+    }
+    out.axis[a] = RateProfile(std::move(t), std::move(rate));
+  }
+  return out;
+}
+
 SimulationStepper::SimulationStepper(const CraneModel& model, const StartConfiguration& start,
                                      double sample_hz, double max_step_s)
     : model_(std::make_unique<CraneModel>(model)), sample_hz_(sample_hz) {
@@ -28,25 +45,6 @@ SimulationStepper::~SimulationStepper() = default;
 
 std::size_t SimulationStepper::sample_index() const { return run_->sample_index(); }
 
-// The held pieces as knots: two per piece, so that neighbours meet in a jump, exactly as a
-// command CSV with one row at each end of each piece spells them.
-JointCommands SimulationStepper::commands() const {
-  JointCommands out;
-  for (int a = 0; a < kAxisCount; ++a) {
-    std::vector<double> t, rate;
-    t.reserve(2 * pieces_.size());
-    rate.reserve(2 * pieces_.size());
-    for (const HeldPiece& p : pieces_) {
-      t.push_back(static_cast<double>(p.k0) / sample_hz_);
-      t.push_back(static_cast<double>(p.k1) / sample_hz_);
-      rate.push_back(p.rate[a]);
-      rate.push_back(p.rate[a]);
-    }
-    out.axis[a] = RateProfile(std::move(t), std::move(rate));
-  }
-  return out;
-}
-
 SimulationStatus SimulationStepper::advance(const std::array<double, kAxisCount>& rates,
                                             std::size_t n_samples, SampleSink& sink) {
   const std::size_t k0 = run_->sample_index();
@@ -54,9 +52,11 @@ SimulationStatus SimulationStepper::advance(const std::array<double, kAxisCount>
   pieces_.push_back({k0, k0 + n_samples, rates});
   // Pieces over before the reached time minus the longest delay no step can see any more.
   const double t_seen = static_cast<double>(k0) / sample_hz_ - max_delay_s_ - 1.0 / sample_hz_;
-  while (pieces_.size() > 1 && static_cast<double>(pieces_.front().k1) / sample_hz_ < t_seen) {
-    pieces_.pop_front();
+  std::size_t stale = 0;
+  while (stale + 1 < pieces_.size() && static_cast<double>(pieces_[stale].k1) / sample_hz_ < t_seen) {
+    ++stale;
   }
+  pieces_.erase(pieces_.begin(), pieces_.begin() + static_cast<std::ptrdiff_t>(stale));
   const JointCommands commands = this->commands();
   relay_.target = &sink;
   SampleSink& first = sensor_ ? static_cast<SampleSink&>(*sensor_) : relay_;

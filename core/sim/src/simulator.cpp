@@ -408,25 +408,11 @@ SimulationStatus simulate(const CraneModel& model, const JointCommands& commands
   return integrate(model, commands, start, options, sensor);
 }
 
-namespace {
-class CollectingSink final : public SampleSink {
- public:
-  explicit CollectingSink(std::vector<Sample>& out) : out_(out) {}
-  bool on_sample(const Sample& sample) override {
-    out_.push_back(sample);
-    return true;
-  }
-
- private:
-  std::vector<Sample>& out_;
-};
-}  // namespace
-
 RunLog simulate_run(const CraneModel& model, const JointCommands& commands,
                     const StartConfiguration& start, const SimulationOptions& options) {
   RunLog log;
   log.samples.reserve(static_cast<std::size_t>(options.duration_s * options.sample_hz) + 2);
-  CollectingSink sink(log.samples);
+  SampleCollector sink(log.samples);
   log.status = simulate(model, commands, start, options, sink);
   return log;
 }

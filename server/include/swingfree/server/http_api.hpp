@@ -9,6 +9,7 @@
 #include "swingfree/server/job_service.hpp"
 #include "swingfree/server/maneuver_solver.hpp"
 #include "swingfree/server/metrics.hpp"
+#include "swingfree/server/session_store.hpp"
 #include "swingfree/storage/maneuver_store.hpp"
 
 namespace httplib {
@@ -25,8 +26,8 @@ inline constexpr double kMaxWait_s = 60.0;
 class HttpApi {
  public:
   HttpApi(storage::ManeuverStore& store, JobService& jobs, ManeuverSolver& solver,
-          Metrics& metrics)
-      : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics) {}
+          Metrics& metrics, SessionStore& sessions)
+      : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics), sessions_(sessions) {}
 
   // Registers the routes, error and exception handlers, logger and body limit on server.
   void install(httplib::Server& server);
@@ -36,6 +37,7 @@ class HttpApi {
   JobService& jobs_;
   ManeuverSolver& solver_;
   Metrics& metrics_;
+  SessionStore& sessions_;
 };
 
 }  // namespace swingfree::server

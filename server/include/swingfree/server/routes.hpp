@@ -22,6 +22,11 @@ enum class RouteId {
   readyz,
   metrics,
   openapi,
+  create_session,
+  get_session,
+  delete_session,
+  advance_session,
+  score_session,
 };
 
 struct Route {

@@ -20,6 +20,9 @@ struct ServerConfig {
   std::size_t queue_limit{64};            // --queue-limit, SWINGFREE_QUEUE_LIMIT
   double job_timeout_s{300.0};            // --job-timeout, SWINGFREE_JOB_TIMEOUT
   std::string solver;                     // --solver, SWINGFREE_SOLVER; default: first registered
+  std::size_t max_sessions{64};           // --max-sessions, SWINGFREE_MAX_SESSIONS
+  double session_idle_timeout_s{600.0};   // --session-idle-timeout, SWINGFREE_SESSION_IDLE_TIMEOUT
+  std::string web_root;                   // --web-root, SWINGFREE_WEB_ROOT; empty: the built-in one
 };
 
 // A bad option or environment value; the message names it and says why.

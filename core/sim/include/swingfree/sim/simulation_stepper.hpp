@@ -6,8 +6,9 @@
 
 #include <array>
 #include <cstddef>
-#include <deque>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "swingfree/sim/crane_model.hpp"
 #include "swingfree/sim/rate_profile.hpp"
@@ -19,6 +20,16 @@ namespace detail {
 class ResumableRun;
 class SensorStage;
 }  // namespace detail
+
+// Rates held over samples [k0, k1) of a run: slew and luff in rad/s, hoist in m/s.
+struct HeldRates {
+  std::size_t k0, k1;
+  std::array<double, kAxisCount> rate;
+};
+
+// Held rates as commands: two knots per piece, so that neighbours meet in a jump, exactly as a
+// command CSV with one row at each end of each piece spells them.
+JointCommands held_rate_commands(std::span<const HeldRates> pieces, double sample_hz);
 
 class SimulationStepper {
  public:
@@ -44,11 +55,7 @@ class SimulationStepper {
   double t_s() const { return static_cast<double>(sample_index()) / sample_hz_; }
 
  private:
-  struct HeldPiece {
-    std::size_t k0, k1;  // sample indices where the piece starts and ends
-    std::array<double, kAxisCount> rate;
-  };
-  JointCommands commands() const;
+  JointCommands commands() const { return held_rate_commands(pieces_, sample_hz_); }
 
   // Forwards to the sink of the advance in progress, so the sensor stage can persist.
   class Relay final : public SampleSink {
@@ -63,7 +70,7 @@ class SimulationStepper {
   std::unique_ptr<detail::ResumableRun> run_;
   Relay relay_;
   std::unique_ptr<detail::SensorStage> sensor_;  // only with sensor effects
-  std::deque<HeldPiece> pieces_;                 // the commands a transport delay still sees
+  std::vector<HeldRates> pieces_;  // the commands a transport delay still sees
 };
 
 }  // namespace swingfree

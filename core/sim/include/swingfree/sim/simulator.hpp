@@ -43,6 +43,19 @@ class SampleSink {
   virtual bool on_sample(const Sample& sample) = 0;
 };
 
+// Appends every sample to a vector.
+class SampleCollector final : public SampleSink {
+ public:
+  explicit SampleCollector(std::vector<Sample>& out) : out_(out) {}
+  bool on_sample(const Sample& sample) override {
+    out_.push_back(sample);
+    return true;
+  }
+
+ private:
+  std::vector<Sample>& out_;
+};
+
 enum class SimulationStatus {
   completed,  // all samples delivered
   stopped,    // the sink asked to stop
