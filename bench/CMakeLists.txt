@@ -11,3 +11,12 @@ target_link_libraries(bench PRIVATE swingfree::sim swingfree::plan swingfree::di
 # `workspace_sweep`: min_time over a seeded sample of the workspace (scripts/sweep.sh).
 add_executable(workspace_sweep workspace_sweep.cpp)
 target_link_libraries(workspace_sweep PRIVATE swingfree::plan)
+
+# `session_load`: live sessions driven at a fixed tick rate against a running server
+# (scripts/bench_sessions.sh).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+add_executable(session_load session_load.cpp)
+target_link_libraries(session_load PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+  Threads::Threads)

@@ -18,15 +18,8 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/swingfree-bench.XXXXXX")
 PID=""
 trap '[[ -n "$PID" ]] && kill "$PID" 2>/dev/null; wait 2>/dev/null; rm -rf "$WORK"' EXIT
 
-"$SERVER" --host 127.0.0.1 --port 0 --db "$WORK/bench.db" > "$WORK/out" 2>&1 &
-PID=$!
-PORT=""
-for _ in $(seq 100); do
-  PORT=$(sed -n 's/^listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$WORK/out")
-  [[ -n "$PORT" ]] && break
-  sleep 0.1
-done
-[[ -n "$PORT" ]] || { echo "server did not start: $(cat "$WORK/out")" >&2; exit 1; }
+source "$(dirname "$0")/bench_server.sh"
+start_bench_server "$SERVER"
 BASE="http://127.0.0.1:$PORT"
 
 # The paper's test maneuver, optimized once by the service's optimizer; then only cache hits.
