@@ -4,7 +4,10 @@
 set -euo pipefail
 
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev libcpp-httplib-dev
-          nlohmann-json3-dev libsqlite3-dev sqlite3 libgtest-dev libbenchmark-dev curl jq)
+          nlohmann-json3-dev libsqlite3-dev sqlite3 libgtest-dev libbenchmark-dev curl jq
+          nodejs npm chromium)
+# nodejs/npm run the web frontend's browser tests (playwright-core from the committed lockfile),
+# which drive Debian's headless chromium.
 if [[ "${1:-}" == "--bench" ]]; then packages+=(wrk); fi
 
 missing=()
