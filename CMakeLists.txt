@@ -22,6 +22,8 @@ add_subdirectory(api)
 add_subdirectory(storage)
 add_subdirectory(server)
 add_subdirectory(clients/cli)
+include(GNUInstallDirs)
+add_subdirectory(clients/web)
 
 if(SWINGFREE_BUILD_TESTS)
   enable_testing()
