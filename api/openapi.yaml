@@ -515,7 +515,7 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     NotFound:
-      description: No such maneuver, job or route.
+      description: No such maneuver, job, session or route.
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
