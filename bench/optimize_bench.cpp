@@ -1,29 +1,33 @@
 // Wall time and cost evaluations of one optimization of the seed paper's test maneuver (slew
-// 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) on the servo model with saturation allowed, for both
-// objectives (max_duration 4.7 s for residual, 5 s for min_time: the bounds of the tests and
-// docs/optimizer.md). Each iteration is a full optimize() call. BM_MinTimeOverBounds: min_time from
-// the nine max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms),
-// kept out of the `Optimize` filter because it takes ~8 s.
+// 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) on the servo model with saturation allowed:
+// BM_OptimizeResidual (the paper's problem, bang-coast-bang, max_duration 4.7 s) and
+// BM_OptimizeMinTime (default options: shaped steps, no max_duration). Each iteration is a full
+// optimize() call. BM_MinTimeOverBounds: min_time in the bang-coast-bang basis from the nine
+// max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms), kept out of
+// the `Optimize` filter because it takes ~8 s. The workspace sweep is workspace_sweep.cpp.
 #include <benchmark/benchmark.h>
+
+#include <optional>
 
 #include "swingfree/plan/optimizer.hpp"
 
 namespace swingfree {
 namespace {
 
-ManeuverRequest paper_request(Objective objective, double max_duration_s) {
+ManeuverRequest paper_request(Objective objective, std::optional<double> max_duration_s,
+                              Basis basis) {
   ManeuverRequest r;
   r.start = {0.0, deg_to_rad(65.0), 1.0};
   r.end = {deg_to_rad(40.0), deg_to_rad(35.0), 1.0};
   r.model = paper_servo_model();
   r.objective = objective;
+  r.basis = basis;
   r.saturation = Saturation::allowed;
   r.max_duration_s = max_duration_s;
   return r;
 }
 
-void run(benchmark::State& state, Objective objective, double max_duration_s) {
-  const ManeuverRequest r = paper_request(objective, max_duration_s);
+void run(benchmark::State& state, const ManeuverRequest& r) {
   ManeuverResult res;
   for (auto _ : state) {
     res = optimize(r);
@@ -36,10 +40,15 @@ void run(benchmark::State& state, Objective objective, double max_duration_s) {
   state.counters["feasible"] = res.solver.feasible;
 }
 
-void BM_OptimizeResidual(benchmark::State& state) { run(state, Objective::residual, 4.7); }
-void BM_OptimizeMinTime(benchmark::State& state) { run(state, Objective::min_time, 5.0); }
+void BM_OptimizeResidual(benchmark::State& state) {
+  run(state, paper_request(Objective::residual, 4.7, Basis::bang_coast_bang));
+}
+void BM_OptimizeMinTime(benchmark::State& state) {
+  run(state, paper_request(Objective::min_time, std::nullopt, Basis::shaped_step));
+}
 void BM_MinTimeOverBounds(benchmark::State& state) {
-  run(state, Objective::min_time, static_cast<double>(state.range(0)) / 100.0);
+  run(state, paper_request(Objective::min_time, static_cast<double>(state.range(0)) / 100.0,
+                           Basis::bang_coast_bang));
 }
 
 BENCHMARK(BM_OptimizeResidual)->Unit(benchmark::kMillisecond)->Iterations(1);
