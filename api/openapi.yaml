@@ -600,14 +600,24 @@ components:
         objective:
           type: string
           enum: [residual, min_time]
+          default: min_time
           description: residual = minimize the residual swing with every tf <= max_duration (the
             seed paper's problem); min_time = the shortest maneuver within the tolerances.
         options:
           type: object
           properties:
             saturation: {type: string, enum: [allowed, avoid]}
-            max_duration: {type: number, exclusiveMinimum: 0, maximum: 60, description: s}
-            residual_tolerance_pct: {type: number, minimum: 0, description: "%, min_time"}
+            basis:
+              description: "shaped_step (min_time only) or bang_coast_bang; null = the objective's own"
+              oneOf:
+                - {type: string, enum: [bang_coast_bang, shaped_step]}
+                - {type: 'null'}
+            max_duration:
+              description: "s; null = the optimizer's time horizon (slowest axis at its saturated speed plus six longest pendulum periods, at most 60 s)"
+              oneOf:
+                - {type: number, exclusiveMinimum: 0, maximum: 60}
+                - {type: 'null'}
+            residual_tolerance_pct: {type: number, minimum: 0, description: "% of the larger swing peak (at least 1 deg), min_time"}
             position_tolerance_deg: {type: number, minimum: 0, description: "deg, min_time"}
             cable_tolerance_m: {type: number, minimum: 0, description: "m, min_time"}
             robust_cable_length:
@@ -700,3 +710,5 @@ components:
         maneuver_url: {type: string, description: present when a maneuver job is done}
         diagnosis_url: {type: string, description: present when a diagnosis job is done}
         error: {type: string, description: the reason, when failed or cancelled}
+        feasible: {type: boolean, description: "a done maneuver job: whether the plan met its tolerances (the result's solver.feasible)"}
+        violations: {type: array, items: {type: string}, description: "a done maneuver job: the tolerances the plan missed"}

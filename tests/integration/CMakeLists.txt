@@ -24,7 +24,8 @@ foreach(scenario
 endforeach()
 
 # The real optimizer behind the service, `swingfree precompute` and `swingfree request`.
-foreach(scenario optimizer_end_to_end precompute_resume precompute_bad_grid diagnosis_job)
+foreach(scenario optimizer_end_to_end precompute_resume precompute_bad_grid diagnosis_job
+    min_time_feasibility)
   add_test(NAME integration.${scenario}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimizer_scenarios.sh ${scenario}
             $<TARGET_FILE:swingfree-server> $<TARGET_FILE:swingfree> ${PROJECT_SOURCE_DIR}/examples)

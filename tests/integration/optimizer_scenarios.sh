@@ -151,5 +151,32 @@ scenario_diagnosis_job() {
   [[ "$(field .error.path)" == "runs[0].csv"* ]] || fail "bad run path: $(body)"
 }
 
+# min_time with default options over HTTP: a short move is feasible and its job says so; a 180 deg
+# slew (whose servo cannot hold the joint in time) is answered like any result, cached, and its
+# job record says it missed the tolerances and which.
+scenario_min_time_feasibility() {
+  start_server --workers 2
+  expect_status "$(submit '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}}')" 202 "submit paper case"
+  local id
+  id=$(field .id)
+  wait_job_state "$id" done 120
+  [[ "$(field .feasible)" == true && "$(field '.violations | length')" == 0 ]] ||
+    fail "paper case job: $(body)"
+  expect_status "$(request GET "$(field .maneuver_url)")" 200 "GET paper case"
+  jq -e '.result.solver.feasible and .result.duration_s < .result.duration_yardstick_s and
+         .result.request.options.max_duration == null and .result.axes.slew.basis == "shaped_step"' \
+    "$WORK/body" > /dev/null || fail "paper case result: $(jq -c '.result | {duration_s, duration_yardstick_s, solver}' "$WORK/body")"
+
+  local long='{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}}'
+  expect_status "$(submit "$long")" 202 "submit long slew"
+  id=$(field .id)
+  wait_job_state "$id" done 120
+  [[ "$(field .feasible)" == false ]] || fail "long slew job says feasible: $(body)"
+  jq -e '.violations | map(startswith("held_joint_error.slew")) | any' "$WORK/body" > /dev/null ||
+    fail "long slew job names no slew violation: $(body)"
+  expect_status "$(submit "$long")" 200 "long slew from the cache"
+  [[ "$(field .result.solver.feasible)" == false ]] || fail "cached long slew result"
+}
+
 "scenario_$SCENARIO"
 echo "PASS: $SCENARIO"
