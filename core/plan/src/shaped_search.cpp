@@ -161,6 +161,11 @@ class ShapedSolve {
   ShapedSearchOutcome run() {
     ShapedSearchOutcome out;
     double best_ratio = kInfeasible;
+    // Slower coasts are tried while the plans stay within the request's own time horizon (the
+    // one without max_duration, so that the bound cannot change the search).
+    ManeuverRequest unbounded = r_;
+    unbounded.max_duration_s.reset();
+    const double horizon_s = time_horizon_s(unbounded);
     for (double fraction : kSpeedFractions) {
       std::vector<double> x = seed(fraction);
       double ratio = kInfeasible;
@@ -192,7 +197,7 @@ class ShapedSolve {
         out.stop_reason = buf;
         return out;
       }
-      if (plan.duration_s() > kMaxTimeHorizon_s) break;  // slower coasts only take longer
+      if (plan.duration_s() > horizon_s) break;  // slower coasts only take longer
     }
     if (out.stop_reason.empty()) out.stop_reason = "no shaped plan met the tolerances";
     return out;
