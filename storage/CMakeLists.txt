@@ -6,6 +6,7 @@ add_library(swingfree_storage
   src/schema.cpp
   src/connection_pool.cpp
   src/maneuver_store.cpp
+  src/maneuver_merge.cpp
 )
 add_library(swingfree::storage ALIAS swingfree_storage)
 target_include_directories(swingfree_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,11 +4,21 @@
 
 namespace swingfree::storage {
 
-ConnectionPool::ConnectionPool(std::string path, std::size_t max_connections)
+namespace {
+// How long a connection waits for another writer's lock before failing (Database's default).
+constexpr int kBusyTimeout_ms = 5000;
+}  // namespace
+
+ConnectionPool::ConnectionPool(std::string path, std::size_t max_connections, OpenMode mode)
     : path_(std::move(path)),
-      max_connections_(path_ == ":memory:" ? 1 : (max_connections == 0 ? 1 : max_connections)) {
-  auto db = std::make_unique<Database>(path_);
-  migrate(*db);
+      max_connections_(path_ == ":memory:" ? 1 : (max_connections == 0 ? 1 : max_connections)),
+      mode_(mode) {
+  auto db = std::make_unique<Database>(path_, kBusyTimeout_ms, mode_);
+  if (mode_ == OpenMode::read_only) {
+    require_current_schema(*db, path_);
+  } else {
+    migrate(*db);
+  }
   idle_.push_back(std::move(db));
   open_ = 1;
 }
@@ -28,7 +38,7 @@ ConnectionPool::Lease ConnectionPool::acquire() {
   ++open_;
   lock.unlock();
   try {
-    return Lease(*this, std::make_unique<Database>(path_));
+    return Lease(*this, std::make_unique<Database>(path_, kBusyTimeout_ms, mode_));
   } catch (...) {
     lock.lock();
     --open_;

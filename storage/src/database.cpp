@@ -75,14 +75,17 @@ std::optional<std::int64_t> Query::optional_int64(int column) const {
   return int64(column);
 }
 
-Database::Database(const std::string& path, int busy_timeout_ms) {
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
+Database::Database(const std::string& path, int busy_timeout_ms, OpenMode mode) {
+  const int flags = (mode == OpenMode::read_only ? SQLITE_OPEN_READONLY
+                                                 : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                    SQLITE_OPEN_NOMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     throw StorageError("sqlite: cannot open " + path + ": " + message);
   }
   sqlite3_busy_timeout(db_, busy_timeout_ms);
+  if (mode == OpenMode::read_only) return;  // journal settings are the writer's business
   try {
     execute("PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
   } catch (...) {
@@ -129,6 +132,17 @@ int Database::user_version() {
 void Database::set_user_version(int version) {
   // PRAGMA takes no bound parameters; the value is an int, so formatting it is safe.
   execute("PRAGMA user_version=" + std::to_string(version));
+}
+
+std::string Database::integrity_problems() {
+  // Up to 10 problems: enough to tell a damaged file, short enough for one error message.
+  Query q = query("PRAGMA integrity_check(10)");
+  std::string problems;
+  while (q.step()) {
+    const std::string line = q.text(0);
+    if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+  }
+  return problems;
 }
 
 Transaction::Transaction(Database& db) : db_(db) { db_.execute("BEGIN IMMEDIATE"); }

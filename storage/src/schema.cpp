@@ -56,4 +56,13 @@ void migrate(Database& db) {
   }
 }
 
+void require_current_schema(Database& db, const std::string& path) {
+  const int version = db.user_version();
+  if (version != current_schema_version()) {
+    throw StorageError(path + ": database schema version " + std::to_string(version) +
+                       ", this build reads only version " +
+                       std::to_string(current_schema_version()));
+  }
+}
+
 }  // namespace swingfree::storage

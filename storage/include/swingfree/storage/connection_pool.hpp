@@ -17,8 +17,10 @@ namespace swingfree::storage {
 class ConnectionPool {
  public:
   // Opens the first connection and migrates the schema (so a bad file fails here, at start-up).
-  // ":memory:" is one private database, so it gets exactly one connection.
-  ConnectionPool(std::string path, std::size_t max_connections);
+  // ":memory:" is one private database, so it gets exactly one connection. A read_only pool
+  // never migrates: the file must already be at the current schema version.
+  ConnectionPool(std::string path, std::size_t max_connections,
+                 OpenMode mode = OpenMode::read_write);
   ConnectionPool(const ConnectionPool&) = delete;
   ConnectionPool& operator=(const ConnectionPool&) = delete;
 
@@ -48,6 +50,7 @@ class ConnectionPool {
 
   std::string path_;
   std::size_t max_connections_;
+  OpenMode mode_;
   std::mutex mutex_;
   std::condition_variable returned_;
   std::vector<std::unique_ptr<Database>> idle_;

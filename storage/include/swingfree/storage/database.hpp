@@ -55,13 +55,18 @@ class Query {
   sqlite3_stmt* stmt_;
 };
 
-// One connection. Opening it sets WAL journaling, synchronous=FULL (a commit that returned is on
+// How a connection opens its file: read_write creates a missing file; read_only never writes (a
+// database shipped from elsewhere, a shard being merged) and fails for a missing file.
+enum class OpenMode { read_write, read_only };
+
+// One connection. Opening it read-write sets WAL journaling, synchronous=FULL (a commit that returned is on
 // disk, so an acknowledged job survives a crash or power loss), foreign keys and a busy timeout,
 // so concurrent writers from other connections or processes wait instead of failing.
 class Database {
  public:
   // path may be ":memory:" for a private in-memory database.
-  explicit Database(const std::string& path, int busy_timeout_ms = 5000);
+  explicit Database(const std::string& path, int busy_timeout_ms = 5000,
+                    OpenMode mode = OpenMode::read_write);
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
   ~Database();
@@ -75,6 +80,8 @@ class Database {
   // The user_version pragma: the schema version stored in the file.
   int user_version();
   void set_user_version(int version);
+  // PRAGMA integrity_check: empty when the file is sound, else SQLite's first problems.
+  std::string integrity_problems();
 
  private:
   sqlite3* db_{nullptr};

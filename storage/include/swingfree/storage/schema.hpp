@@ -11,6 +11,8 @@
 //     per key (a partial unique index), which makes single-flight hold across processes too.
 #pragma once
 
+#include <string>
+
 #include "swingfree/storage/database.hpp"
 
 namespace swingfree::storage {
@@ -21,5 +23,10 @@ int current_schema_version();
 // Brings the database to current_schema_version(). Throws StorageError for a file written by a
 // newer build (its version is higher than ours): reading it could misinterpret its tables.
 void migrate(Database& db);
+
+// For a file this process only reads (a seed database, a shard to merge): throws StorageError
+// naming `path` unless its schema is exactly current_schema_version(). Such a file is never
+// migrated, so an older or newer layout is refused rather than misread.
+void require_current_schema(Database& db, const std::string& path);
 
 }  // namespace swingfree::storage
