@@ -1,4 +1,5 @@
 #include "swingfree/server/job_service.hpp"
+#include "swingfree/server/solver_registry.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -221,7 +222,7 @@ void JobService::run_job(std::int64_t id, ActiveJob& active) {
     if (solver_info != result.end() && solver_info->contains("evaluations")) {
       evaluations = (*solver_info)["evaluations"].get<std::int64_t>();
     }
-    const storage::ManeuverRecord maneuver{job->key, job->request, result.dump(), now_ms,
+    const storage::ManeuverRecord maneuver{job->key, job->request, cached_result_text(result), now_ms,
                                            solver_.result_version(nlohmann::json::parse(job->request))};
     store_.complete_job(id, maneuver, evaluations, now_ms);
   }

@@ -45,4 +45,10 @@ std::string maneuver_key(const ManeuverSolver& solver, const std::string& canoni
   return sha256_hex(solver.version() + "\n" + canonical_request);
 }
 
+std::string cached_result_text(nlohmann::json result) {
+  const auto solver_info = result.find("solver");
+  if (solver_info != result.end() && solver_info->is_object()) solver_info->erase("wall_time_s");
+  return result.dump();
+}
+
 }  // namespace swingfree::server

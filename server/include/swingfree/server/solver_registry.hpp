@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "swingfree/server/maneuver_solver.hpp"
 
 namespace swingfree::server {
@@ -20,5 +22,11 @@ std::unique_ptr<ManeuverSolver> make_solver(const std::string& name);
 // SHA-256 (hex) of the solver version and the canonical request text: the maneuver cache key.
 // A new solver version never serves an old result.
 std::string maneuver_key(const ManeuverSolver& solver, const std::string& canonical_request);
+
+// The text a result is cached as: the solver's result without the measurement of the run that
+// computed it (solver.wall_time_s). A cached result is then a function of its key alone, so
+// databases computed on different machines or in shards hold the same bytes for a key and
+// copies of one are interchangeable.
+std::string cached_result_text(nlohmann::json result);
 
 }  // namespace swingfree::server
