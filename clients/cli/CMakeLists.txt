@@ -12,6 +12,8 @@ add_executable(swingfree
   svg_plot.cpp
   request_command.cpp
   precompute_command.cpp
+  shard.cpp
+  merge_command.cpp
   service_client.cpp
   diagnose_command.cpp
   diagnosis_html.cpp

@@ -57,6 +57,10 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
   ParsedArgs parsed;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
+    if (!spec.positional.empty() && arg.rfind("--", 0) != 0) {
+      parsed.positional_.push_back(arg);
+      continue;
+    }
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
       throw InputError(code::invalid_option,
                        "unexpected argument '" + arg + "' (options start with --; see --help)",
@@ -108,7 +112,9 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
 }
 
 std::string help_text(const CommandSpec& spec) {
-  std::string text = "Usage: swingfree " + spec.name + " [options]\n\n" + spec.summary + "\n\n";
+  std::string text = "Usage: swingfree " + spec.name + " [options]" +
+                     (spec.positional.empty() ? "" : " " + spec.positional + "...") + "\n\n" +
+                     spec.summary + "\n\n";
   text += "Options:\n";
   for (const OptionSpec& o : spec.options) {
     std::string head = "  --" + o.name + (o.value_name.empty() ? "" : " " + o.value_name);

@@ -28,6 +28,9 @@ struct CommandSpec {
   std::string summary;  // one line
   std::vector<OptionSpec> options;
   std::string details;  // free text after the option list (rules, examples)
+  // The name of the arguments that are not options, e.g. "SHARD.db" (read with
+  // ParsedArgs::positional); empty: the command takes none.
+  std::string positional{};
 };
 
 class ParsedArgs {
@@ -38,12 +41,15 @@ class ParsedArgs {
   std::optional<std::string> get(std::string_view name) const;
   // Every value of a `multiple` option, in order; empty when absent.
   std::vector<std::string> get_list(std::string_view name) const;
+  // The arguments that are not options, in order (CommandSpec::positional).
+  const std::vector<std::string>& positional() const { return positional_; }
 
  private:
   friend ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args);
   bool help_{false};
   std::map<std::string, std::string> values_;  // flags map to ""
   std::map<std::string, std::vector<std::string>> lists_;  // values of `multiple` options
+  std::vector<std::string> positional_;
 };
 
 // Parses the arguments after the subcommand name. With --help, required options may be absent.

@@ -13,6 +13,7 @@
 #include "cli_io.hpp"
 #include "interrupt.hpp"
 #include "progress_line.hpp"
+#include "shard.hpp"
 #include "subcommands.hpp"
 #include "swingfree/api/grid_json.hpp"
 #include "swingfree/api/json_reader.hpp"
@@ -36,6 +37,9 @@ const CommandSpec& precompute_spec() {
           {"db", "FILE", "SQLite maneuver database, created if missing", true},
           {"jobs", "N", "worker threads; default: the number of cores"},
           {"solver", "NAME", "the solver, as swingfree-server's --solver; default: its default"},
+          {"shard", "I/N",
+           "compute only shard I of N (I from 0): the grid split by cache key, so N runs with "
+           "I = 0..N-1 cover it exactly once; merge their databases with 'swingfree merge'"},
       },
       "Every request of the grid is validated before anything is computed. Maneuvers already\n"
       "in the database are skipped, so an interrupted run resumes where it stopped; each\n"
@@ -43,7 +47,8 @@ const CommandSpec& precompute_spec() {
       "Progress: a bar with rate and ETA on a terminal, plain lines otherwise.\n"
       "Exit codes: 0 all done, 2 bad grid or options, 1 some maneuvers failed, 130 interrupted.\n\n"
       "Example:\n"
-      "  swingfree precompute --grid examples/grid.json --db data/maneuvers.db --jobs 2\n"};
+      "  swingfree precompute --grid examples/grid.json --db data/maneuvers.db --jobs 2\n"
+      "  swingfree precompute --grid examples/grid.json --db shard-3-of-8.db --shard 3/8\n"};
   return spec;
 }
 
@@ -117,12 +122,14 @@ std::vector<Task> grid_tasks(const std::string& grid_file, const server::Maneuve
   return tasks;
 }
 
-// The tasks whose maneuvers the store lacks, each key once; *present counts the keys it has.
-std::vector<Task> missing_tasks(std::vector<Task> tasks, storage::ManeuverStore& store,
-                                std::size_t* present) {
+// The shard's tasks whose maneuvers the store lacks, each key once; *present counts the shard's
+// keys it has.
+std::vector<Task> missing_tasks(std::vector<Task> tasks, const Shard& shard,
+                                storage::ManeuverStore& store, std::size_t* present) {
   std::vector<Task> todo;
   std::unordered_set<std::string> seen;  // a grid may spell one request twice
   for (Task& t : tasks) {
+    if (shard_of_key(t.key, shard.count) != shard.index) continue;
     if (!seen.insert(t.key).second) continue;
     if (store.find_maneuver(t.key)) {
       ++*present;
@@ -155,7 +162,7 @@ GridOutcome compute_tasks(const std::vector<Task>& todo, server::ManeuverSolver&
         const json result = solver.solve(json::parse(todo[i].request), [](double, std::int64_t) {},
                                          [] { return interrupted(); });
         if (interrupted()) return;  // a stopped solve is not a result
-        store.put_maneuver({todo[i].key, todo[i].request, result.dump(), unix_now_ms(),
+        store.put_maneuver({todo[i].key, todo[i].request, server::cached_result_text(result), unix_now_ms(),
                             solver.version()});
         ++done;
       } catch (const std::exception& e) {
@@ -185,6 +192,7 @@ int run_precompute(std::span<const std::string> argv) {
   const std::string grid_file = *args.get("grid");
   const std::string solver_name = args.get("solver").value_or(server::solver_names().front());
   const std::size_t jobs = jobs_option(args);
+  const Shard shard = args.get("shard") ? parse_shard(*args.get("shard"), "--shard") : Shard{};
   const std::unique_ptr<server::ManeuverSolver> solver = server::make_solver(solver_name);
   if (!solver) {
     throw api::InputError(api::error_code::invalid_option, "unknown solver '" + solver_name + "'",
@@ -196,9 +204,14 @@ int run_precompute(std::span<const std::string> argv) {
   storage::ConnectionPool pool(*args.get("db"), jobs + 1);
   storage::ManeuverStore store(pool);
   std::size_t present = 0;
-  const std::vector<Task> todo = missing_tasks(std::move(tasks), store, &present);
-  std::fprintf(stderr, "precompute: %zu requests, %zu already in %s, %zu to compute on %zu threads\n",
-               request_count, present, args.get("db")->c_str(), todo.size(), jobs);
+  const std::vector<Task> todo = missing_tasks(std::move(tasks), shard, store, &present);
+  const std::string scope =
+      shard.count == 1 ? "" : " (shard " + std::to_string(shard.index) + "/" +
+                                  std::to_string(shard.count) + ": " +
+                                  std::to_string(present + todo.size()) + " of them)";
+  std::fprintf(stderr,
+               "precompute: %zu requests%s, %zu already in %s, %zu to compute on %zu threads\n",
+               request_count, scope.c_str(), present, args.get("db")->c_str(), todo.size(), jobs);
 
   const InterruptGuard interrupt_guard;
   const GridOutcome outcome = compute_tasks(todo, *solver, store, jobs);

@@ -15,6 +15,7 @@
   X(request, "submit an optimization request to a swingfree-server (remote)")            \
   X(job, "show or cancel a job of a swingfree-server (remote)")                         \
   X(precompute, "compute a grid of maneuvers into a maneuver database (offline)")    \
+  X(merge, "union maneuver databases (precompute shards) into one")                  \
   X(diagnose, "find where measured runs depart from a model, which effect causes it")
 
 namespace swingfree::cli {
