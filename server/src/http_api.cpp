@@ -81,7 +81,7 @@ httplib::Server::HandlerResponse on_error(const httplib::Request& req, httplib::
 }  // namespace
 
 void HttpApi::install(httplib::Server& server) {
-  const http::Services services{store_, jobs_, solver_, metrics_, sessions_};
+  const http::Services services{store_, jobs_, solver_, metrics_, sessions_, seed_};
   for (const Route& route : routes()) {
     Handler labelled = [label = &route.path_template, h = handler_for(route.id, services)](
                            const httplib::Request& req, httplib::Response& res) {

@@ -100,12 +100,20 @@ bool wants_csv(const httplib::Request& req) {
   return req.get_header_value("Accept").find("text/csv") != std::string::npos;
 }
 
+std::optional<ManeuverRecord> find_cached(const Services& s, const std::string& key) {
+  if (auto own = s.store.find_maneuver(key)) return own;
+  if (s.seed == nullptr) return std::nullopt;
+  auto seeded = s.seed->find_maneuver(key);
+  if (seeded) s.metrics.count_seed_hit();
+  return seeded;
+}
+
 void answer_request(const Services& s, const httplib::Request& req, httplib::Response& res,
                     const json& canonical, std::string (*body_of)(const ManeuverRecord&)) {
   const double wait_s = number_param(req, "wait", 0, kMaxWait_s, 0);
   const std::string request_text = canonical.dump();
   const std::string key = maneuver_key(s.solver, request_text);
-  if (auto cached = s.store.find_maneuver(key)) {
+  if (auto cached = find_cached(s, key)) {
     s.metrics.count_cache(true);
     res.set_content(body_of(*cached), kJson);
     return;

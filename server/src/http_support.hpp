@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,8 @@ struct Services {
   ManeuverSolver& solver;
   Metrics& metrics;
   SessionStore& sessions;
+  // The read-only seed database (--seed-db), consulted after store; null without one.
+  storage::ManeuverStore* seed{nullptr};
 };
 
 using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
@@ -63,8 +66,11 @@ double number_param(const httplib::Request& req, const char* name, double lo, do
 // Whether the answer is CSV: ?format=csv|json, else an Accept header naming text/csv.
 bool wants_csv(const httplib::Request& req);
 
-// A canonical request: from the cache (200, body_of the stored record), or its job (202 +
-// Location), waiting up to ?wait= seconds for the job to end.
+// The cached maneuver for key: from the server's own cache, else from the seed database.
+std::optional<storage::ManeuverRecord> find_cached(const Services& s, const std::string& key);
+
+// A canonical request: from the cache or the seed (200, body_of the stored record), or its job
+// (202 + Location), waiting up to ?wait= seconds for the job to end.
 void answer_request(const Services& s, const httplib::Request& req, httplib::Response& res,
                     const nlohmann::json& canonical,
                     std::string (*body_of)(const storage::ManeuverRecord&));

@@ -34,6 +34,18 @@ int run(const swingfree::server::ServerConfig& config) {
   if (!db_dir.empty() && config.db_path != ":memory:") fs::create_directories(db_dir);
   swingfree::storage::ConnectionPool pool(config.db_path, kHttpThreads + workers);
   swingfree::storage::ManeuverStore store(pool);
+  // The seed is opened read-only and checked (schema version) here, so a bad file fails start-up.
+  std::unique_ptr<swingfree::storage::ConnectionPool> seed_pool;
+  std::unique_ptr<swingfree::storage::ManeuverStore> seed;
+  if (!config.seed_db_path.empty()) {
+    try {
+      seed_pool = std::make_unique<swingfree::storage::ConnectionPool>(
+          config.seed_db_path, kHttpThreads, swingfree::storage::OpenMode::read_only);
+    } catch (const swingfree::storage::StorageError& e) {
+      throw swingfree::server::ConfigError(std::string("--seed-db: ") + e.what());
+    }
+    seed = std::make_unique<swingfree::storage::ManeuverStore>(*seed_pool);
+  }
   swingfree::server::Metrics metrics;
   swingfree::server::JobService jobs(store, solver, metrics,
                                      {workers, config.queue_limit, config.job_timeout_s});
@@ -44,7 +56,7 @@ int run(const swingfree::server::ServerConfig& config) {
   // Without TCP_NODELAY, Nagle's algorithm and delayed ACKs add ~40 ms to small responses.
   http.set_tcp_nodelay(true);
   swingfree::server::SessionStore sessions({config.max_sessions, config.session_idle_timeout_s});
-  swingfree::server::HttpApi api(store, jobs, solver, metrics, sessions);
+  swingfree::server::HttpApi api(store, jobs, solver, metrics, sessions, seed.get());
   api.install(http);
   const std::string web_root = swingfree::server::resolve_web_root(config.web_root);
   if (!web_root.empty()) {
@@ -77,8 +89,9 @@ int run(const swingfree::server::ServerConfig& config) {
   });
   signals.detach();
 
-  std::printf("listening on %s:%d (solver %s, %zu workers, db %s, web %s)\n", config.host.c_str(),
-              port, solver.version().c_str(), workers, config.db_path.c_str(),
+  std::printf("listening on %s:%d (solver %s, %zu workers, db %s%s%s, web %s)\n",
+              config.host.c_str(), port, solver.version().c_str(), workers,
+              config.db_path.c_str(), seed ? ", seed " : "", config.seed_db_path.c_str(),
               web_root.empty() ? "none" : web_root.c_str());
   std::fflush(stdout);
   const bool ok = http.listen_after_bind();
@@ -116,6 +129,9 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   try {
     return run(*config);
+  } catch (const swingfree::server::ConfigError& e) {
+    std::fprintf(stderr, "swingfree-server: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swingfree-server: %s\n", e.what());
     return 1;

@@ -61,7 +61,7 @@ Handler get_maneuver(const Services& s) {
   return [s](const httplib::Request& req, httplib::Response& res) {
     const std::string key = req.matches[1].str();
     const bool csv = wants_csv(req);
-    const auto m = s.store.find_maneuver(key);
+    const auto m = find_cached(s, key);
     if (!m || m->solver_version == kDiagnosisVersion) {
       throw HttpError(404, "not_found", "no maneuver with key '" + key + "'", "key");
     }

@@ -14,6 +14,11 @@ void Metrics::count_cache(bool hit) {
   ++(hit ? cache_hits_ : cache_misses_);
 }
 
+void Metrics::count_seed_hit() {
+  std::lock_guard lock(mutex_);
+  ++seed_hits_;
+}
+
 void Metrics::observe_job(double seconds, storage::JobState outcome) {
   std::lock_guard lock(mutex_);
   for (std::size_t i = 0; i < kJobDurationBuckets_s.size(); ++i) {
@@ -42,6 +47,9 @@ std::string Metrics::render(std::size_t queue_depth, std::size_t running_jobs) c
       << "# HELP swingfree_cache_misses_total Maneuver requests that needed a job.\n"
          "# TYPE swingfree_cache_misses_total counter\n"
       << "swingfree_cache_misses_total " << cache_misses_ << "\n"
+      << "# HELP swingfree_seed_hits_total Cache hits answered from the seed database.\n"
+         "# TYPE swingfree_seed_hits_total counter\n"
+      << "swingfree_seed_hits_total " << seed_hits_ << "\n"
       << "# HELP swingfree_queue_depth Jobs waiting for a worker.\n"
          "# TYPE swingfree_queue_depth gauge\n"
       << "swingfree_queue_depth " << queue_depth << "\n"

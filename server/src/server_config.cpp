@@ -88,6 +88,8 @@ std::vector<OptionSpec> option_specs(const std::vector<std::string>& solver_name
          if (v.empty()) throw ConfigError(source + ": the web root must not be empty");
          c.web_root = v;
        }},
+      {"--seed-db", "SWINGFREE_SEED_DB",
+       [](ServerConfig& c, const std::string& v, const std::string&) { c.seed_db_path = v; }},
   };
 }
 
@@ -150,6 +152,9 @@ std::string server_usage(const std::vector<std::string>& solver_names) {
          "                     [SWINGFREE_SESSION_IDLE_TIMEOUT]\n"
          "  --web-root DIR     the web frontend served at /, default the installed one\n"
          "                     [SWINGFREE_WEB_ROOT]\n"
+         "  --seed-db PATH     read-only maneuver database (e.g. a merged precompute) consulted\n"
+         "                     after --db and before queuing a job; never written, so replicas\n"
+         "                     may share it [SWINGFREE_SEED_DB]\n"
          "  --help             this text\n"
          "\n"
          "On start it prints 'listening on HOST:PORT' to stdout once it accepts connections.\n";

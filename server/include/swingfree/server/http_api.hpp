@@ -25,9 +25,11 @@ inline constexpr double kMaxWait_s = 60.0;
 
 class HttpApi {
  public:
+  // seed: a read-only maneuver database consulted after store, before a job is queued; optional.
   HttpApi(storage::ManeuverStore& store, JobService& jobs, ManeuverSolver& solver,
-          Metrics& metrics, SessionStore& sessions)
-      : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics), sessions_(sessions) {}
+          Metrics& metrics, SessionStore& sessions, storage::ManeuverStore* seed = nullptr)
+      : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics), sessions_(sessions),
+        seed_(seed) {}
 
   // Registers the routes, error and exception handlers, logger and body limit on server.
   void install(httplib::Server& server);
@@ -38,6 +40,7 @@ class HttpApi {
   ManeuverSolver& solver_;
   Metrics& metrics_;
   SessionStore& sessions_;
+  storage::ManeuverStore* seed_;
 };
 
 }  // namespace swingfree::server

@@ -22,6 +22,8 @@ class Metrics {
   // route is the route's template (`/v1/jobs/{id}`), so label cardinality stays bounded.
   void count_request(const std::string& route, int status);
   void count_cache(bool hit);
+  // A cache hit answered from the read-only seed database (--seed-db); also a cache hit.
+  void count_seed_hit();
   // A job that ended (done, failed or cancelled) after running for seconds.
   void observe_job(double seconds, storage::JobState outcome);
 
@@ -31,7 +33,7 @@ class Metrics {
  private:
   mutable std::mutex mutex_;
   std::map<std::pair<std::string, int>, std::uint64_t> requests_;
-  std::uint64_t cache_hits_{0}, cache_misses_{0};
+  std::uint64_t cache_hits_{0}, cache_misses_{0}, seed_hits_{0};
   std::array<std::uint64_t, kJobDurationBuckets_s.size()> job_buckets_{};  // non-cumulative
   std::uint64_t job_count_{0};
   double job_seconds_sum_{0.0};

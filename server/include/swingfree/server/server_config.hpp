@@ -23,6 +23,7 @@ struct ServerConfig {
   std::size_t max_sessions{64};           // --max-sessions, SWINGFREE_MAX_SESSIONS
   double session_idle_timeout_s{600.0};   // --session-idle-timeout, SWINGFREE_SESSION_IDLE_TIMEOUT
   std::string web_root;                   // --web-root, SWINGFREE_WEB_ROOT; empty: the built-in one
+  std::string seed_db_path;               // --seed-db, SWINGFREE_SEED_DB; empty = none
 };
 
 // A bad option or environment value; the message names it and says why.
