@@ -40,3 +40,10 @@ foreach(scenario session_equals_simulate session_lifecycle session_bad_input ses
             $<TARGET_FILE:swingfree-server>)
   set_tests_properties(integration.${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
 endforeach()
+
+# The Slurm deployment (deploy/slurm) on a private single-node Slurm the test starts itself.
+add_test(NAME integration.slurm_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:swingfree>
+          $<TARGET_FILE:swingfree-server> ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(integration.slurm_array PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
+                     LABELS "integration;slurm")
