@@ -47,7 +47,7 @@ std::string Metrics::render(std::size_t queue_depth, std::size_t running_jobs) c
       << "# HELP swingfree_cache_misses_total Maneuver requests that needed a job.\n"
          "# TYPE swingfree_cache_misses_total counter\n"
       << "swingfree_cache_misses_total " << cache_misses_ << "\n"
-      << "# HELP swingfree_seed_hits_total Cache hits answered from the seed database.\n"
+      << "# HELP swingfree_seed_hits_total Submissions and reads by key answered from the seed database.\n"
          "# TYPE swingfree_seed_hits_total counter\n"
       << "swingfree_seed_hits_total " << seed_hits_ << "\n"
       << "# HELP swingfree_queue_depth Jobs waiting for a worker.\n"

@@ -33,7 +33,6 @@ MergeCounts merge_maneuvers(Database& source, Database& target,
     insert.bind(5, rows.text(4)).run();
     ++counts.added;
   }
-  if (on_rows) on_rows(counts.rows);
   return counts;
 }
 

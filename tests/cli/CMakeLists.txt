@@ -25,3 +25,10 @@ foreach(scenario help transport_delay bad_input)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/diagnose_test.sh ${scenario} $<TARGET_FILE:swingfree>)
   set_tests_properties(cli.diagnose.${scenario} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# `swingfree precompute --shard` and `swingfree merge`: partition, merged == single, conflicts, bad files.
+foreach(scenario shards_partition merge_equals_single merge_conflict merge_bad_input shard_bad_option)
+  add_test(NAME cli.merge.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_test.sh ${scenario} $<TARGET_FILE:swingfree>)
+  set_tests_properties(cli.merge.${scenario} PROPERTIES TIMEOUT 120)
+endforeach()

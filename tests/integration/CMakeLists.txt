@@ -47,3 +47,11 @@ add_test(NAME integration.slurm_array
           $<TARGET_FILE:swingfree-server> ${PROJECT_SOURCE_DIR}/deploy)
 set_tests_properties(integration.slurm_array PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
                      LABELS "integration;slurm")
+
+# --seed-db: two replicas on one read-only seed database; bad seed files.
+foreach(scenario two_replicas bad_seed)
+  add_test(NAME integration.seed_${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/seed_test.sh ${scenario}
+            $<TARGET_FILE:swingfree-server> $<TARGET_FILE:swingfree>)
+  set_tests_properties(integration.seed_${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
+endforeach()

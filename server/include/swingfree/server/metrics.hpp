@@ -22,7 +22,7 @@ class Metrics {
   // route is the route's template (`/v1/jobs/{id}`), so label cardinality stays bounded.
   void count_request(const std::string& route, int status);
   void count_cache(bool hit);
-  // A cache hit answered from the read-only seed database (--seed-db); also a cache hit.
+  // A submission (also a cache hit) or read by key answered from the seed database (--seed-db).
   void count_seed_hit();
   // A job that ended (done, failed or cancelled) after running for seconds.
   void observe_job(double seconds, storage::JobState outcome);
