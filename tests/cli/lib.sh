@@ -18,3 +18,10 @@ expect_error() {
 near() {
   awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'
 }
+
+# enter_scratch_dir: cd into a fresh temporary directory ($work), removed when the script exits.
+enter_scratch_dir() {
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  cd "$work"
+}

@@ -7,9 +7,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 scenario=$1
 swingfree=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+enter_scratch_dir
 
 # 4 x 3 ends x 2 option sets = 24 maneuvers.
 cat > grid.json <<'JSON'
