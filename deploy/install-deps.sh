@@ -1,14 +1,25 @@
 #!/usr/bin/env bash
 # Installs the Debian packages swingfree builds and tests with, where they are missing.
-# Usage: deploy/install-deps.sh [--bench]   (--bench adds the load generator wrk)
+# Usage: deploy/install-deps.sh [--bench | --build-only]
+#   --bench       adds the load generator wrk
+#   --build-only  only what building the two binaries needs (the container image's build stage)
 set -euo pipefail
 
-packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev libcpp-httplib-dev
-          nlohmann-json3-dev libsqlite3-dev sqlite3 libgtest-dev libbenchmark-dev curl jq
-          nodejs npm chromium)
+build_packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev libcpp-httplib-dev
+                nlohmann-json3-dev libsqlite3-dev)
+# Tests: GoogleTest and Benchmark, the tools the shell tests drive the binaries with, a private
+# Slurm (slurm-wlm, munge) for the job-array test and a YAML parser for the manifest checks.
 # nodejs/npm run the web frontend's browser tests (playwright-core from the committed lockfile),
 # which drive Debian's headless chromium.
-if [[ "${1:-}" == "--bench" ]]; then packages+=(wrk); fi
+test_packages=(libgtest-dev libbenchmark-dev sqlite3 curl jq slurm-wlm munge python3-yaml
+               nodejs npm chromium)
+packages=("${build_packages[@]}")
+case "${1:-}" in
+  --build-only) ;;
+  --bench) packages+=("${test_packages[@]}" wrk) ;;
+  "") packages+=("${test_packages[@]}") ;;
+  *) echo "usage: deploy/install-deps.sh [--bench | --build-only]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
