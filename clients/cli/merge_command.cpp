@@ -52,7 +52,8 @@ std::unique_ptr<storage::Database> open_checked_input(const std::string& path) {
     throw InputError(code::io_error, "no such database file", path);
   }
   try {
-    auto db = std::make_unique<storage::Database>(path, 5000, storage::OpenMode::read_only);
+    auto db = std::make_unique<storage::Database>(path, storage::kBusyTimeout_ms,
+                                                     storage::OpenMode::read_only);
     storage::require_current_schema(*db, path);
     if (const std::string problems = db->integrity_problems(); !problems.empty()) {
       throw InputError(code::io_error, "integrity check failed: " + problems, path);

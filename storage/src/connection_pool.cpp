@@ -4,11 +4,6 @@
 
 namespace swingfree::storage {
 
-namespace {
-// How long a connection waits for another writer's lock before failing (Database's default).
-constexpr int kBusyTimeout_ms = 5000;
-}  // namespace
-
 ConnectionPool::ConnectionPool(std::string path, std::size_t max_connections, OpenMode mode)
     : path_(std::move(path)),
       max_connections_(path_ == ":memory:" ? 1 : (max_connections == 0 ? 1 : max_connections)),

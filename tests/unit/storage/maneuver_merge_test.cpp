@@ -31,7 +31,7 @@ TEST(MergeManeuvers, AddsNewSkipsIdenticalAndReportsConflicts) {
   SiblingPath source_path(target_path);
   fill(source_path.path, {{"a", "1"}, {"b", "2"}, {"c", "3"}});
   fill(target_path.str(), {{"b", "2"}, {"c", "other"}});
-  Database source(source_path.path, 5000, OpenMode::read_only);
+  Database source(source_path.path, kBusyTimeout_ms, OpenMode::read_only);
   Database target(target_path.str());
   Transaction tx(target);
   std::vector<std::int64_t> calls;
@@ -52,14 +52,14 @@ TEST(MergeManeuvers, AddsNewSkipsIdenticalAndReportsConflicts) {
 TEST(ReadOnlyDatabase, CannotWrite) {
   TempDbPath path;
   fill(path.str(), {{"a", "1"}});
-  Database db(path.str(), 5000, OpenMode::read_only);
+  Database db(path.str(), kBusyTimeout_ms, OpenMode::read_only);
   EXPECT_THROW(db.execute("DELETE FROM maneuvers"), StorageError);
   EXPECT_TRUE(db.integrity_problems().empty());
 }
 
 TEST(ReadOnlyDatabase, MissingFileIsRefused) {
   TempDbPath path;
-  EXPECT_THROW(Database(path.str() + ".missing", 5000, OpenMode::read_only), StorageError);
+  EXPECT_THROW(Database(path.str() + ".missing", kBusyTimeout_ms, OpenMode::read_only), StorageError);
 }
 
 TEST(ReadOnlyPool, RefusesAnotherSchemaVersion) {

@@ -59,13 +59,16 @@ class Query {
 // database shipped from elsewhere, a shard being merged) and fails for a missing file.
 enum class OpenMode { read_write, read_only };
 
+// How long a connection waits for another connection's or process' lock before failing.
+inline constexpr int kBusyTimeout_ms = 5000;
+
 // One connection. Opening it read-write sets WAL journaling, synchronous=FULL (a commit that returned is on
 // disk, so an acknowledged job survives a crash or power loss), foreign keys and a busy timeout,
 // so concurrent writers from other connections or processes wait instead of failing.
 class Database {
  public:
   // path may be ":memory:" for a private in-memory database.
-  explicit Database(const std::string& path, int busy_timeout_ms = 5000,
+  explicit Database(const std::string& path, int busy_timeout_ms = kBusyTimeout_ms,
                     OpenMode mode = OpenMode::read_write);
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
