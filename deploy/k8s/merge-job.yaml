@@ -29,7 +29,11 @@ spec:
             limits: {memory: 256Mi}
           securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true}
           volumeMounts:
+            # SQLite's temporary files (large transactions, sorts): the root file system is read-only.
+            - {name: tmp, mountPath: /tmp}
             - {name: data, mountPath: /data}
       volumes:
+        - name: tmp
+          emptyDir: {}
         - name: data
           persistentVolumeClaim: {claimName: swingfree-data}

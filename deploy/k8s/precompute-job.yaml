@@ -34,9 +34,13 @@ spec:
             limits: {memory: 256Mi}
           securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true}
           volumeMounts:
+            # SQLite's temporary files (large transactions, sorts): the root file system is read-only.
+            - {name: tmp, mountPath: /tmp}
             - {name: data, mountPath: /data}
             - {name: grid, mountPath: /etc/swingfree, readOnly: true}
       volumes:
+        - name: tmp
+          emptyDir: {}
         - name: data
           persistentVolumeClaim: {claimName: swingfree-data}
         - name: grid

@@ -40,9 +40,13 @@ spec:
             limits: {memory: 256Mi}
           securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true}
           volumeMounts:
+            # SQLite's temporary files (large transactions, sorts): the root file system is read-only.
+            - {name: tmp, mountPath: /tmp}
             - {name: cache, mountPath: /var/lib/swingfree}
             - {name: data, mountPath: /data, readOnly: true}
       volumes:
+        - name: tmp
+          emptyDir: {}
         - name: cache
           emptyDir: {}
         - name: data
