@@ -8,7 +8,6 @@ metadata:
 data:
   grid.json: |
     {"start": {"slew": 0, "luff": 60, "hoist": 1.0},
-     "end": {"slew": {"from": 10, "to": 50, "step": 10}, "luff": [30, 40, 50], "hoist": 1.0},
-     "model": "paper-servo", "objective": "residual",
-     "options": [{"saturation": "allowed", "max_duration": 6.0},
-                 {"saturation": "avoid", "max_duration": 8.0}]}
+     "end": {"slew": {"from": -60, "to": 60, "step": 30}, "luff": [25, 50, 75], "hoist": [0.8, 1.2]},
+     "model": "paper-servo", "objective": "min_time",
+     "options": [{"saturation": "allowed"}, {"saturation": "avoid"}]}

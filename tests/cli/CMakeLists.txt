@@ -27,7 +27,7 @@ foreach(scenario help transport_delay bad_input)
 endforeach()
 
 # `swingfree precompute --shard` and `swingfree merge`: partition, merged == single, conflicts, bad files.
-foreach(scenario shards_partition merge_equals_single merge_conflict merge_bad_input shard_bad_option)
+foreach(scenario shards_partition merge_equals_single merge_equals_single_default_solver merge_conflict merge_bad_input shard_bad_option)
   add_test(NAME cli.merge.${scenario}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_test.sh ${scenario} $<TARGET_FILE:swingfree>)
   set_tests_properties(cli.merge.${scenario} PROPERTIES TIMEOUT 120)

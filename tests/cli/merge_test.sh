@@ -67,6 +67,23 @@ case $scenario in
     cmp <(dump merged.db) <(dump single.db) || fail "re-merge changed the bytes"
     echo "ok: merged == single-process; merge is idempotent"
     ;;
+  merge_equals_single_default_solver)
+    # The same with the default solver (the optimizer): 4 maneuvers, single vs 2 shards merged.
+    cat > opt_grid.json <<'JSON'
+{"start": {"slew": 0, "luff": 60, "hoist": 1.0},
+ "end": {"slew": [20, 40], "luff": [40, 50], "hoist": 1.0},
+ "model": "paper-servo", "objective": "residual",
+ "options": [{"saturation": "allowed", "max_duration": 6.0}]}
+JSON
+    "$swingfree" precompute --grid opt_grid.json --db single.db --jobs 2 2>>precompute.err
+    for i in 0 1; do
+      "$swingfree" precompute --grid opt_grid.json --db "opt-$i.db" --shard "$i/2" --jobs 1 2>>precompute.err
+    done
+    [[ $(count single.db) == 4 ]] || fail "single: $(count single.db) maneuvers; $(cat precompute.err)"
+    "$swingfree" merge --into merged.db opt-0.db opt-1.db 2> merge.err || fail "merge: $(cat merge.err)"
+    cmp <(dump merged.db) <(dump single.db) || fail "merged differs from single-process (default solver)"
+    echo "ok: default solver: merged == single-process"
+    ;;
   merge_conflict)
     # One key with other result bytes in a second file: reported with both files, nothing written.
     shards 2
