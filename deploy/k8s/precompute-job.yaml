@@ -2,7 +2,7 @@
 # /data/shards/shard-I-of-8.db. completions, parallelism and the 8 in the command must agree.
 # A pod that is evicted or fails is restarted with the same index and resumes its shard: the
 # maneuvers already in its file are skipped. Sizing (docs/deploy.md): one maneuver is about
-# 0.9 s of one core and the process stays under 16 MiB, so one core and 64 MiB per pod.
+# 0.6 s of one core and the process stays under 16 MiB, so one core and 64 MiB per pod.
 apiVersion: batch/v1
 kind: Job
 metadata:

@@ -2,7 +2,7 @@
 # and computes its own misses into a private cache on an emptyDir. Liveness: /healthz (the
 # process answers); readiness: /readyz (workers running, database answering). Sizing
 # (docs/deploy.md): the process stays under 16 MiB; a miss holds one core per worker for about
-# 1 s, cached answers take well under 1 ms.
+# 0.6 s, cached answers take well under 1 ms.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
