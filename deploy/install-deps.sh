@@ -21,9 +21,21 @@ case "${1:-}" in
   *) echo "usage: deploy/install-deps.sh [--bench | --build-only]" >&2; exit 2 ;;
 esac
 
+# A package whose command is already on PATH from elsewhere (e.g. a Node.js build that bundles
+# npm, which conflicts with Debian's npm package) counts as present.
+provided_by_command() {
+  case "$1" in
+    nodejs) command -v node >/dev/null ;;
+    npm) command -v npm >/dev/null ;;
+    *) return 1 ;;
+  esac
+}
+
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue
+  provided_by_command "$p" && continue
+  missing+=("$p")
 done
 [[ ${#missing[@]} -eq 0 ]] && exit 0
 
