@@ -10,9 +10,9 @@
 #include <Eigen/Dense>  // IWYU pragma: keep
 
 #include "swingfree/plan/metrics.hpp"
-#include "swingfree/sim/payload.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/plan_evaluation.hpp"
+#include "swingfree/sim/payload.hpp"
 
 namespace swingfree::detail {
 
