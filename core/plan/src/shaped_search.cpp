@@ -26,6 +26,8 @@ constexpr double kSpeedFractions[] = {0.97, 0.93, 0.88, 0.8, 0.7, 0.6, 0.5, 0.4,
 // exactly the model.
 constexpr double kTargetRatio = 0.4;
 constexpr int kMaxIterations = 14;
+// A shortening step starts next to a feasible plan: it ends sooner, failing as a shorter step.
+constexpr int kMaxPinnedIterations = 6;
 // Forward-difference step, in unknown scales.
 constexpr double kDifferenceStep = 0.01;
 // Unknowns per moving axis: first level, first step length, last level, last step length,
@@ -453,7 +455,8 @@ class ShapedSolve {
               std::abs(plan_at(x, fraction).duration_s() - *pinned_duration_s_) <=
                   0.5 * kDurationResolution_s);
     };
-    for (int it = 0; it < kMaxIterations && !done(); ++it) {
+    const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;
+    for (int it = 0; it < iterations && !done(); ++it) {
       if (!fresh && J.size() == 0) {
         if (!jacobian(x, fraction, r, &J)) return false;
         fresh = true;
