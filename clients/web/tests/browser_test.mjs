@@ -24,7 +24,7 @@ async function api(method, path, body) {
 }
 
 const paperCase = { start: { slew: 0, luff: 65, hoist: 1 }, end: { slew: 40, luff: 35, hoist: 1 },
-  model: 'paper-servo', objective: 'residual', options: { max_duration: 4.7 } };
+  model: 'paper-servo', objective: 'min_time' };
 const points = (id) => page.$eval(`#${id}`, (c) => Number(c.dataset.points || 0));
 const shot = (name) => page.screenshot({ path: `${shots}/${name}.png`, fullPage: true });
 
