@@ -473,24 +473,35 @@ ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progre
   }
   result.duration_s = result.plan.duration_s();
   result.metrics_model = evaluate_plan(r, result.plan, r.model);
-  CraneModel servo = r.model;
-  servo.actuators.model = ActuatorModel::servo;
-  result.metrics_servo = evaluate_plan(r, result.plan, servo);
+  if (r.model.actuators.model == ActuatorModel::servo) {
+    result.metrics_servo = result.metrics_model;
+  } else {
+    CraneModel servo = r.model;
+    servo.actuators.model = ActuatorModel::servo;
+    result.metrics_servo = evaluate_plan(r, result.plan, servo);
+  }
+  // The plan on each design cable length, flown once for the robust summary and the tolerances;
+  // without the robust option that is the request's own run.
+  const std::vector<double> cables = design_cable_lengths(r);
+  std::vector<ManeuverMetrics> per_cable;
   if (r.robust_cable_m) {
+    for (double cable : cables) {
+      per_cable.push_back(evaluate_plan_at_cable(r, result.plan, r.model, cable));
+    }
     RobustSummary s;
-    s.cable_lengths_m = design_cable_lengths(r);
-    for (double cable : s.cable_lengths_m) {
-      const ManeuverMetrics m = evaluate_plan_at_cable(r, result.plan, r.model, cable);
+    s.cable_lengths_m = cables;
+    for (const ManeuverMetrics& m : per_cable) {
       s.worst_residual_fraction_pct =
           std::max(s.worst_residual_fraction_pct, m.max_residual_fraction_pct());
       s.worst_residual_cost_rad_s = std::max(s.worst_residual_cost_rad_s, m.residual_cost_rad_s);
     }
     result.robust = s;
+  } else {
+    per_cable = {result.metrics_model};
   }
   if (r.objective == Objective::min_time) {
-    for (double cable : design_cable_lengths(r)) {
-      for (std::string& v : tolerance_violations(
-               r, evaluate_plan_at_cable(r, result.plan, r.model, cable), cable)) {
+    for (std::size_t c = 0; c < cables.size(); ++c) {
+      for (std::string& v : tolerance_violations(r, per_cable[c], cables[c])) {
         result.solver.violations.push_back(std::move(v));
       }
     }

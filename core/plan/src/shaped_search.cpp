@@ -124,8 +124,7 @@ struct AxisSetup {
   bool active{false};
   double requested{0.0};     // end - start
   double speed_limit{0.0};   // joint units per s
-  double tolerance{0.0};     // joint tolerance
-  double distance_scale{0.0};
+  double tolerance{0.0};     // joint tolerance; also the scale of the commanded distance
 };
 
 AxisSetup axis_setup(const ManeuverRequest& r, Axis a) {
@@ -142,7 +141,6 @@ AxisSetup axis_setup(const ManeuverRequest& r, Axis a) {
     s.speed_limit = speed_limit(servo, a, s.requested);
   }
   s.tolerance = a == Axis::hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
-  s.distance_scale = s.tolerance;
   return s;
 }
 
@@ -271,7 +269,7 @@ class ShapedSolve {
   double unknown_scale(std::size_t j) const {
     if (j == kPerAxis * active_.size()) return 0.05 * longest_period_s(r_);  // hold
     const int slot = static_cast<int>(j % kPerAxis);
-    if (slot == 4) return axes_[active_[j / kPerAxis]].distance_scale;
+    if (slot == 4) return axes_[active_[j / kPerAxis]].tolerance;
     if (slot == 0 || slot == 2 || slot == 5) return 0.05;
     return 0.02 * longest_period_s(r_);
   }
