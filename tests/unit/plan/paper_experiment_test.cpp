@@ -70,7 +70,9 @@ TEST(PaperExperiment, Method2OptimizedOnTheServoIsSwingFree) {
       optimize(paper_case(paper_servo_model(), Saturation::allowed, kMethod2MaxDuration_s));
   EXPECT_LE(res.metrics_servo.residual_fraction_tangential_pct, 1.0);
   EXPECT_LE(res.metrics_servo.residual_fraction_radial_pct, 1.0);
-  EXPECT_NEAR(res.duration_s, 4.66, 0.3);
+  // Paper Table 6: 4.66 s. Γ's minima are near-equal at durations 4.2-4.7 s; the lowest one the
+  // default search finds (Γ 0.00022 rad s, measured 4.70 s) lies at the paper's duration.
+  EXPECT_NEAR(res.duration_s, 4.66, 0.2);
   expect_slew_short_by_dead_zone_and_creep(res);
 }
 

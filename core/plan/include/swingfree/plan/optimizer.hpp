@@ -19,7 +19,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/5";
+inline constexpr const char* kSolverVersion = "swingfree-opt/6";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -29,7 +29,10 @@ using ProgressCallback = std::function<bool(double fraction, int evaluations)>;
 // Search effort. The defaults are the benchmarked ones (docs/benchmarks.md).
 struct OptimizerSettings {
   int global_samples{40};         // Halton points besides the paper seeds
-  int polished_starts{3};         // best start points polished locally
+  // Best start points polished locally. Γ has many near-equal minima: on the paper's case the
+  // 44 starts polish to 0.00022-0.0005 rad s at durations 4.2-4.7 s, and the start's own cost
+  // ranks them poorly (the lowest came from the 9th-ranked start), so ten are polished.
+  int polished_starts{10};
   int local_max_evaluations{200};  // per local polish
   int max_evaluations{4000};       // over all phases
   double min_time_resolution_s{0.02};  // min_time stops once its time step is below this
