@@ -685,6 +685,9 @@ components:
           type: object
           required: [commands]
           properties:
+            duration_s: {type: number, description: the plan's duration, s}
+            duration_yardstick_s: {type: number, description: "Y = max(D + 0.75 T, 1.25 T), s (docs/optimizer.md)"}
+            reference_duration_s: {type: number, description: "the speed-limited optimum of the linear pendulum, s (docs/optimizer.md)"}
             commands: {$ref: '#/components/schemas/Commands'}
     ManeuverSummary:
       type: object

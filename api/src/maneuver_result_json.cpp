@@ -132,6 +132,7 @@ json maneuver_result_to_json(const ManeuverRequest& request, const ManeuverResul
   return {{"request", maneuver_request_to_json(request)},
           {"duration_s", result.duration_s},
           {"duration_yardstick_s", duration_yardstick_s(request)},
+          {"reference_duration_s", result.reference_duration_s},
           {"axes", std::move(axes)},
           {"metrics",
            {{"model", maneuver_metrics_to_json(result.metrics_model)},

@@ -7,5 +7,7 @@ swingfree_core_room(plan
     src/plan_evaluation.cpp
     src/plan_encoding.cpp
     src/shaped_search.cpp
+    src/two_row_lp.cpp
+    src/reference_duration.cpp
     src/optimizer.cpp
   LINKS swingfree::sim Eigen3::Eigen)

@@ -117,12 +117,16 @@ double longest_period_s(const ManeuverRequest& r) {
   return pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
 }
 
-double duration_yardstick_s(const ManeuverRequest& r) {
+double yardstick_speed(const ManeuverRequest& r, Axis a, double distance) {
   const double fraction = r.saturation == Saturation::avoid ? kLinearRangeFraction : 1.0;
+  return fraction * saturated_speed(r.model, a, distance);
+}
+
+double duration_yardstick_s(const ManeuverRequest& r) {
   double travel = 0.0;
   for (Axis a : kAxes) {
     const double d = requested_distance(r, a);
-    if (d != 0.0) travel = std::max(travel, std::abs(d) / (fraction * saturated_speed(r.model, a, d)));
+    if (d != 0.0) travel = std::max(travel, std::abs(d) / yardstick_speed(r, a, d));
   }
   const double period = longest_period_s(r);
   return std::max(travel + 0.75 * period, 1.25 * period);

@@ -8,6 +8,7 @@
 
 #include "shaped_search.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
+#include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/sim/nlopt_local.hpp"
 
 namespace swingfree {
@@ -472,6 +473,7 @@ ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progre
     result.plan = minimize_time(search, r, settings, &result.solver);
   }
   result.duration_s = result.plan.duration_s();
+  result.reference_duration_s = reference_duration_s(r);
   result.metrics_model = evaluate_plan(r, result.plan, r.model);
   if (r.model.actuators.model == ActuatorModel::servo) {
     result.metrics_servo = result.metrics_model;

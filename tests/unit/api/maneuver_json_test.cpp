@@ -15,6 +15,7 @@
 #include "swingfree/api/json_reader.hpp"
 #include "swingfree/api/maneuver_result_json.hpp"
 #include "swingfree/api/model_json.hpp"
+#include "swingfree/plan/reference_duration.hpp"
 
 namespace swingfree::api {
 namespace {
@@ -357,6 +358,7 @@ TEST(ManeuverResultJson, ShapedStepsCarryTheirLevelsFeasibilityAndYardstick) {
   EXPECT_TRUE(j["solver"]["violations"].is_array());
   EXPECT_EQ(j["solver"]["violations"].size(), res.solver.violations.size());
   EXPECT_NEAR(j["duration_yardstick_s"].get<double>(), duration_yardstick_s(r), 1e-12);
+  EXPECT_EQ(j["reference_duration_s"].get<double>(), reference_duration_s(r));
 }
 
 TEST(ManeuverRequestJson, MaxDurationMayBeNullOrAbsentButNotOutOfRange) {

@@ -114,6 +114,11 @@ bool axis_moves(const ManeuverRequest& r, Axis a);
 // for ideal actuators with saturation allowed.
 double speed_limit(const ManeuverRequest& r, Axis a, double distance);
 
+// The speed the yardsticks measure travel at (duration_yardstick_s, reference_duration_s): the
+// saturated joint speed in the direction of `distance`, kLinearRangeFraction of it under
+// Saturation::avoid, for ideal actuators too; joint units per s.
+double yardstick_speed(const ManeuverRequest& r, Axis a, double distance);
+
 // The shortest duration any plan can have: max over moving axes of |distance| / speed_limit.
 double kinematic_lower_bound_s(const ManeuverRequest& r);
 

@@ -74,6 +74,9 @@ struct RobustSummary {
 struct ManeuverResult {
   ManeuverPlan plan;
   double duration_s{0.0};             // the latest axis' tf
+  // The speed-limited optimum on the linear pendulum (reference_duration.hpp): how far the plan
+  // is from the physical limit.
+  double reference_duration_s{0.0};
   ManeuverMetrics metrics_model;      // on the request's model, at the request's cable length
   ManeuverMetrics metrics_servo;      // the same model with ActuatorModel::servo
   std::optional<RobustSummary> robust;  // with robust_cable_m
