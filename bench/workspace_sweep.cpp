@@ -1,20 +1,24 @@
 // `workspace_sweep`: min_time over a seeded random sample of the crane's workspace, with the
-// default options (shaped steps, the optimizer's own time horizon), on the paper's servo model.
-// Prints per maneuver kind and overall: the share that meets the tolerances, duration over the
-// yardstick Y (duration_yardstick_s) at p50 / p95 / max, CPU time per maneuver and evaluations.
-// The table in docs/optimizer.md comes from `scripts/sweep.sh`.
+// default options (the optimizer's own time horizon) in one basis, on the paper's servo model.
+// Prints per maneuver kind and overall: the share that meets the tolerances, the share within
+// Y2 = max(D + 0.4 T, D/2 + 0.6 T), duration over the reference (reference_duration_s) and over
+// the yardstick Y (duration_yardstick_s) at p50 / p95 / max, CPU time per maneuver and
+// evaluations. The tables in docs/optimizer.md come from `scripts/sweep.sh`.
 //
-//   workspace_sweep [COUNT [SEED]]   (defaults 200 and 1; one line per maneuver on stderr)
+//   workspace_sweep [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis; one line
+//                                             per maneuver on stderr)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "swingfree/plan/optimizer.hpp"
+#include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/sim/units.hpp"
 
 namespace {
@@ -29,10 +33,25 @@ const char* kKindNames[kKinds] = {"three axes", "slew only", "luff only",
 struct Outcome {
   Kind kind;
   bool feasible;
-  double ratio;  // duration / yardstick
+  bool within_y2;
+  double to_reference;  // duration / reference_duration_s
+  double to_yardstick;  // duration / duration_yardstick_s
   double cpu_s;
   int evaluations;
 };
+
+// Y2 = max(D + 0.4 T, D / 2 + 0.6 T), D the slowest axis' travel at its speed limit and T the
+// period at the longest cable: a bound a little above the speed-limited optimum, which takes
+// (D + T) / 2 for D <= T and at most D + T / 3.
+double second_yardstick_s(const ManeuverRequest& r) {
+  double travel = 0.0;
+  for (Axis a : {Axis::slew, Axis::luff, Axis::hoist}) {
+    const double d = requested_distance(r, a);
+    if (d != 0.0) travel = std::max(travel, std::abs(d) / yardstick_speed(r, a, d));
+  }
+  const double period = longest_period_s(r);
+  return std::max(travel + 0.4 * period, 0.5 * travel + 0.6 * period);
+}
 
 // Slew up to +-180 deg, luff 15-80 deg, cable 0.5-1.5 m, both directions of each.
 ManeuverRequest draw(Kind kind, Saturation saturation, std::mt19937& rng) {
@@ -75,21 +94,26 @@ double percentile(std::vector<double> v, double p) {
 }
 
 void print_row(const char* name, const std::vector<Outcome>& all, int kind) {
-  std::vector<double> ratio, cpu;
-  int feasible = 0, count = 0;
+  std::vector<double> to_reference, to_yardstick, cpu;
+  int feasible = 0, within_y2 = 0, count = 0;
   long evaluations = 0;
   for (const Outcome& o : all) {
     if (kind >= 0 && o.kind != kind) continue;
     ++count;
     feasible += o.feasible ? 1 : 0;
-    ratio.push_back(o.ratio);
+    within_y2 += o.feasible && o.within_y2 ? 1 : 0;
+    to_reference.push_back(o.to_reference);
+    to_yardstick.push_back(o.to_yardstick);
     cpu.push_back(o.cpu_s);
     evaluations += o.evaluations;
   }
   if (count == 0) return;
-  std::printf("| %s | %d | %.0f %% | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", name,
-              count, 100.0 * feasible / count, percentile(ratio, 0.5), percentile(ratio, 0.95),
-              percentile(ratio, 1.0), percentile(cpu, 0.5), percentile(cpu, 0.95),
+  std::printf("| %s | %d | %.0f %% | %.0f %% | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | "
+              "%.2f | %.0f |\n",
+              name, count, 100.0 * feasible / count, 100.0 * within_y2 / count,
+              percentile(to_reference, 0.5), percentile(to_reference, 0.95),
+              percentile(to_reference, 1.0), percentile(to_yardstick, 0.5),
+              percentile(to_yardstick, 0.95), percentile(cpu, 0.5), percentile(cpu, 0.95),
               percentile(cpu, 1.0), static_cast<double>(evaluations) / count);
 }
 
@@ -98,8 +122,14 @@ void print_row(const char* name, const std::vector<Outcome>& all, int kind) {
 int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 200;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
-  if (count <= 0) {
-    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED]]\n");
+  std::optional<Basis> basis;
+  if (argc > 3) {
+    for (Basis b : {Basis::shaped_step, Basis::bang_coast_bang}) {
+      if (std::string(argv[3]) == basis_name(b)) basis = b;
+    }
+  }
+  if (count <= 0 || (argc > 3 && !basis)) {
+    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED [shaped_step|bang_coast_bang]]]\n");
     return 2;
   }
   std::mt19937 rng(seed);
@@ -108,26 +138,31 @@ int main(int argc, char** argv) {
     const Kind kind = static_cast<Kind>(i % kKinds);
     // Every fourth maneuver of a kind avoids saturation (the paper's Method 1).
     const Saturation saturation = (i / kKinds) % 4 == 3 ? Saturation::avoid : Saturation::allowed;
-    const ManeuverRequest r = draw(kind, saturation, rng);
+    ManeuverRequest r = draw(kind, saturation, rng);
+    r.basis = basis;
     const std::clock_t c0 = std::clock();
     const ManeuverResult res = optimize(r);
     const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    const double ratio = res.duration_s / duration_yardstick_s(r);
-    outcomes.push_back({kind, res.solver.feasible, ratio, cpu_s, res.solver.evaluations});
+    const double to_reference = res.duration_s / res.reference_duration_s;
+    const double y2 = second_yardstick_s(r);
+    outcomes.push_back({kind, res.solver.feasible, res.duration_s <= y2, to_reference,
+                        res.duration_s / duration_yardstick_s(r), cpu_s, res.solver.evaluations});
     std::fprintf(stderr,
-                 "%3d %-15s %-7s (%7.2f %5.2f %4.2f) -> (%7.2f %5.2f %4.2f): %6.3f s, Y %6.3f s, "
-                 "ratio %.3f, %s, %d evaluations, %.3f s CPU\n",
+                 "%3d %-15s %-7s (%7.2f %5.2f %4.2f) -> (%7.2f %5.2f %4.2f): %6.3f s, reference "
+                 "%6.3f s (ratio %.3f), Y2 %6.3f s, %s, %d evaluations, %.3f s CPU\n",
                  i, kKindNames[kind], saturation == Saturation::avoid ? "avoid" : "allowed",
                  rad_to_deg(r.start.slew_rad), rad_to_deg(r.start.luff_rad), r.start.cable_m,
                  rad_to_deg(r.end.slew_rad), rad_to_deg(r.end.luff_rad), r.end.cable_m,
-                 res.duration_s, duration_yardstick_s(r), ratio,
+                 res.duration_s, res.reference_duration_s, to_reference, y2,
                  res.solver.feasible ? "feasible"
                                      : ("infeasible: " + res.solver.violations.front()).c_str(),
                  res.solver.evaluations, cpu_s);
   }
-  std::printf("workspace sweep: %d maneuvers, seed %u, %s\n\n", count, seed, kSolverVersion);
-  std::printf("| kind | n | feasible | duration/Y p50 | p95 | max | CPU s p50 | p95 | max | "
-              "evaluations (mean) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("workspace sweep: %d maneuvers, seed %u, %s, basis %s\n\n", count, seed,
+              kSolverVersion, basis ? basis_name(*basis) : "default");
+  std::printf("| kind | n | feasible | feasible and <= Y2 | duration/reference p50 | p95 | max | "
+              "duration/Y p50 | p95 | CPU s p50 | p95 | max | evaluations (mean) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int k = 0; k < kKinds; ++k) print_row(kKindNames[k], outcomes, k);
   print_row("**all**", outcomes, -1);
   return 0;

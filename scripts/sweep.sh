@@ -2,7 +2,8 @@
 # Builds `workspace_sweep` in Release and prints the min_time workspace sweep table of
 # docs/optimizer.md (one line per maneuver goes to stderr).
 #
-#   scripts/sweep.sh [COUNT [SEED]]     (defaults 200 and 1)
+#   scripts/sweep.sh [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis;
+#                                             BASIS: shaped_step or bang_coast_bang)
 #
 # Environment: BUILD_DIR (default build-bench).
 set -euo pipefail
@@ -13,4 +14,4 @@ build_dir="${BUILD_DIR:-$root/build-bench}"
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSWINGFREE_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build "$build_dir" --target workspace_sweep -j2 >/dev/null
 
-"$build_dir/bench/workspace_sweep" "${1:-200}" "${2:-1}"
+"$build_dir/bench/workspace_sweep" "${1:-200}" "${2:-1}" ${3:+"$3"}

@@ -6,7 +6,9 @@ swingfree_core_room(plan
     src/metrics.cpp
     src/plan_evaluation.cpp
     src/plan_encoding.cpp
-    src/shaped_search.cpp
+    src/solve_family.cpp
+    src/shaped_family.cpp
+    src/family_search.cpp
     src/two_row_lp.cpp
     src/reference_duration.cpp
     src/optimizer.cpp

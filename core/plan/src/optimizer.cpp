@@ -6,7 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "shaped_search.hpp"
+#include "family_search.hpp"
+#include "shaped_family.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/sim/nlopt_local.hpp"
@@ -417,8 +418,9 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
                            const OptimizerSettings& settings, SolverInfo* info) {
   if (plan_basis(r) == Basis::shaped_step) {
-    const detail::ShapedSearchOutcome shaped =
-        detail::shaped_min_time(r, [&search] { return search.count_evaluation(); });
+    const detail::ShapedFamily family(r);
+    const detail::FamilySearchOutcome shaped =
+        detail::family_min_time(r, family, [&search] { return search.count_evaluation(); });
     info->global_algorithm = "zero-vibration shaped speed steps";
     info->local_algorithm = "damped Gauss-Newton on the residual swing";
     info->stop_reason = shaped.stop_reason;

@@ -1,4 +1,4 @@
-#include "shaped_search.hpp"
+#include "family_search.hpp"
 
 #include <algorithm>
 #include <array>
@@ -30,15 +30,6 @@ constexpr int kMaxIterations = 14;
 constexpr int kMaxPinnedIterations = 6;
 // Forward-difference step, in unknown scales.
 constexpr double kDifferenceStep = 0.01;
-// Unknowns per moving axis: first level, first step length, last level, last step length,
-// commanded distance, coast speed as a fraction of the largest one (at most 1); then one hold
-// after the last axis' fall.
-constexpr int kPerAxis = 6;
-// Shortest ramp of a level change, s; at least two command samples, so the sampled history
-// (linear between samples) flies the same profile.
-constexpr double kMinRamp_s = 0.04;
-// Residual row of the coast speed fraction u per axis: kSpeedPull (1 - u), in tolerance units.
-constexpr double kSpeedPull = 0.3;
 // The shortening continuation: first step (in longest periods), resolution, the margin a
 // shortened plan must keep, and the weight of the row that pins its duration (per
 // kDurationResolution_s of difference).
@@ -49,10 +40,6 @@ constexpr double kPinWeight = 3.0;
 // Residual window, in end periods, that the solve's trials fly (the swing samples need two; the
 // rest shows the joints' creep): the point a solve ends at is flown on the full window.
 constexpr double kScreenPeriods = 2.5;
-// Residual row of the hold h: kHoldPull h / T, T the longest period.
-constexpr double kHoldPull = 0.3;
-// Slowest coast speed the solve may choose, as a fraction of the largest one.
-constexpr double kMinSpeedFraction = 0.3;
 
 // Residual swing is sampled at this many points per period over kSampledPeriods after tf.
 constexpr int kSamplesPerPeriod = 8;
@@ -120,37 +107,13 @@ class FlightSink final : public SampleSink {
   Flight flight_{};
 };
 
-struct AxisSetup {
-  bool active{false};
-  double requested{0.0};     // end - start
-  double speed_limit{0.0};   // joint units per s
-  double tolerance{0.0};     // joint tolerance; also the scale of the commanded distance
-};
-
-AxisSetup axis_setup(const ManeuverRequest& r, Axis a) {
-  AxisSetup s;
-  s.requested = requested_distance(r, a);
-  s.active = s.requested != 0.0;
-  if (!s.active) return s;
-  s.speed_limit = speed_limit(r, a, s.requested);
-  if (!std::isfinite(s.speed_limit)) {
-    // Ideal actuators with saturation allowed: the servo's saturated speed still bounds what a
-    // real crane can do.
-    ManeuverRequest servo = r;
-    servo.model.actuators.model = ActuatorModel::servo;
-    s.speed_limit = speed_limit(servo, a, s.requested);
-  }
-  s.tolerance = a == Axis::hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
-  return s;
-}
-
-class ShapedSolve {
+class FamilySolve {
  public:
-  ShapedSolve(const ManeuverRequest& r, const std::function<bool()>& count_evaluation)
-      : r_(r), count_(count_evaluation), cables_(design_cable_lengths(r)) {
-    ramp_s_ = std::max(kMinRamp_s, 2.0 / r.sample_hz);
+  FamilySolve(const ManeuverRequest& r, const SolveFamily& family,
+              const std::function<bool()>& count_evaluation)
+      : r_(r), family_(family), count_(count_evaluation), cables_(design_cable_lengths(r)),
+        axes_(axis_setups(r)) {
     for (int i = 0; i < kAxisCount; ++i) {
-      axes_[i] = axis_setup(r, static_cast<Axis>(i));
       if (axes_[i].active) active_.push_back(i);
     }
   }
@@ -158,8 +121,8 @@ class ShapedSolve {
   // Tries the coast speeds fastest first; the first plan that meets the tolerances is shortened
   // and wins. The search does not look at max_duration (optimize() checks the result against
   // it), so a larger bound can never give a longer plan.
-  ShapedSearchOutcome run() {
-    ShapedSearchOutcome out;
+  FamilySearchOutcome run() {
+    FamilySearchOutcome out;
     double best_ratio = kInfeasible;
     // Slower coasts are tried while the plans stay within the request's own time horizon (the
     // one without max_duration, so that the bound cannot change the search).
@@ -167,7 +130,7 @@ class ShapedSolve {
     unbounded.max_duration_s.reset();
     const double horizon_s = time_horizon_s(unbounded);
     for (double fraction : kSpeedFractions) {
-      std::vector<double> x = seed(fraction);
+      std::vector<double> x = family_.seed(fraction);
       double ratio = kInfeasible;
       swing_allowance_rad_.assign(cables_.size(), 0.0);
       pinned_duration_s_.reset();
@@ -176,7 +139,7 @@ class ShapedSolve {
         out.stop_reason = "cancelled or evaluation budget reached";
         break;
       }
-      const ManeuverPlan plan = plan_at(x, fraction);
+      const ManeuverPlan plan = family_.plan_at(x, fraction);
       if (out.plan.duration_s() == 0.0 || ratio < best_ratio) {
         best_ratio = ratio;
         out.plan = plan;
@@ -188,91 +151,25 @@ class ShapedSolve {
           break;
         }
         out.feasible = true;
-        out.plan = plan_at(x, fraction);
+        out.plan = family_.plan_at(x, fraction);
         char buf[200];
         std::snprintf(buf, sizeof buf,
-                      "shaped steps at %.0f %% of the speed limit, shortened from %.3f s; worst "
+                      "%s at %.0f %% of the speed limit, shortened from %.3f s; worst "
                       "tolerance ratio %.2f",
-                      100.0 * fraction, before_s, ratio);
+                      family_.name(), 100.0 * fraction, before_s, ratio);
         out.stop_reason = buf;
         return out;
       }
       if (plan.duration_s() > horizon_s) break;  // slower coasts only take longer
     }
-    if (out.stop_reason.empty()) out.stop_reason = "no shaped plan met the tolerances";
+    if (out.stop_reason.empty()) {
+      out.stop_reason = std::string("no plan of ") + family_.name() + " met the tolerances";
+    }
     return out;
   }
 
  private:
   static constexpr double kInfeasible = 1e9;
-
-  // Cable length at time t of a plan whose hoist moves at its speed limit (seed timing only).
-  double cable_at(double t_s, double hoist_end_s) const {
-    const double d = r_.end.cable_m - r_.start.cable_m;
-    if (d == 0.0 || hoist_end_s <= 0.0) return r_.start.cable_m;
-    return r_.start.cable_m + d * std::clamp(t_s / hoist_end_s, 0.0, 1.0);
-  }
-
-  // Speed steps shaped for the linear pendulum: both levels 1/2, each half a period at the cable
-  // length the swing has then; commanded distance with the dead-zone shortfall.
-  std::vector<double> seed(double fraction) const {
-    const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
-    const double hoist_end =
-        hoist.active ? std::abs(hoist.requested) / (fraction * hoist.speed_limit) : 0.0;
-    std::vector<double> x;
-    for (int i : active_) {
-      const AxisSetup& s = axes_[i];
-      const double travel = std::abs(s.requested) / (fraction * s.speed_limit);
-      const double first = 0.5 * pendulum_period_s(r_.model.geometry, cable_at(0.0, hoist_end));
-      const double last =
-          0.5 * pendulum_period_s(r_.model.geometry, cable_at(travel + first, hoist_end));
-      const double shortfall = dead_zone_shortfall(r_, static_cast<Axis>(i), s.requested);
-      x.insert(x.end(), {0.5, first, 0.5, last, s.requested + shortfall, 1.0});
-    }
-    x.push_back(0.0);  // hold
-    return x;
-  }
-
-  // The plan of unknowns x: the coast speed is fraction of the limit, lowered for short moves so
-  // that the coast lasts at least a ramp.
-  ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const {
-    ManeuverPlan plan;
-    for (int i = 0; i < kAxisCount; ++i) {
-      plan.axis[i].active = axes_[i].active;
-      plan.axis[i].requested_distance = axes_[i].requested;
-    }
-    for (std::size_t k = 0; k < active_.size(); ++k) {
-      const int i = active_[k];
-      const double* p = x.data() + kPerAxis * k;
-      ShapedStep s;
-      s.ramp_s = ramp_s_;
-      s.first_level = std::clamp(p[0], 0.0, 1.0);
-      s.first_s = std::max(p[1], ramp_s_);
-      s.last_level = std::clamp(p[2], 0.0, 1.0);
-      s.last_s = std::max(p[3], ramp_s_);
-      s.distance = p[4];
-      const double fit = std::abs(s.distance) /
-                         (s.first_level * s.first_s + s.last_level * s.last_s + ramp_s_);
-      s.speed = fraction * std::clamp(p[5], kMinSpeedFraction, 1.0) * std::min(axes_[i].speed_limit, fit);
-      plan.axis[i].basis = Basis::shaped_step;
-      plan.axis[i].shaped = s;
-    }
-    // The hold follows the axis that ends last.
-    int last = active_.front();
-    for (int i : active_) {
-      if (plan.axis[i].shaped.tf_s() > plan.axis[last].shaped.tf_s()) last = i;
-    }
-    plan.axis[last].shaped.hold_s = std::max(0.0, x.back());
-    return plan;
-  }
-
-  double unknown_scale(std::size_t j) const {
-    if (j == kPerAxis * active_.size()) return 0.05 * longest_period_s(r_);  // hold
-    const int slot = static_cast<int>(j % kPerAxis);
-    if (slot == 4) return axes_[active_[j / kPerAxis]].tolerance;
-    if (slot == 0 || slot == 2 || slot == 5) return 0.05;
-    return 0.02 * longest_period_s(r_);
-  }
 
   Flight fly(const ManeuverPlan& plan, double cable_m) const {
     StartConfiguration start = r_.start, end = r_.end;
@@ -299,21 +196,22 @@ class ShapedSolve {
   // when the evaluation was refused.
   bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
                 double* worst_ratio) {
-    const ManeuverPlan plan = plan_at(x, fraction);
+    const ManeuverPlan plan = family_.plan_at(x, fraction);
     const int axes = static_cast<int>(active_.size());
     const int per_cable = 2 * kSwingSamples + 2 * axes;
-    residuals->resize(per_cable * static_cast<int>(cables_.size()) + axes + 2);
+    const std::vector<double> pulls = family_.pulls(x);
+    const int tail = 1 + static_cast<int>(pulls.size());
+    residuals->resize(per_cable * static_cast<int>(cables_.size()) + tail);
     // The continuation's pinned duration (shorten()); zero while none is pinned.
-    (*residuals)(residuals->size() - axes - 2) =
+    (*residuals)(residuals->size() - tail) =
         pinned_duration_s_ ? kPinWeight * (plan.duration_s() - *pinned_duration_s_) /
                                  (kDurationResolution_s)
                            : 0.0;
-    // Weak pulls towards the fastest coast and the shortest hold: among plans that meet the
-    // tolerances, the solve prefers the shorter.
-    for (int k = 0; k < axes; ++k) {
-      (*residuals)(residuals->size() - axes - 1 + k) = kSpeedPull * (1.0 - x[kPerAxis * k + 5]);
+    // The family's weak pulls: among plans that meet the tolerances, the solve prefers the
+    // shorter.
+    for (std::size_t k = 0; k < pulls.size(); ++k) {
+      (*residuals)(residuals->size() - tail + 1 + static_cast<int>(k)) = pulls[k];
     }
-    (*residuals)(residuals->size() - 1) = kHoldPull * std::max(0.0, x.back()) / longest_period_s(r_);
     *worst_ratio = 0.0;
     for (std::size_t c = 0; c < cables_.size(); ++c) {
       if (!count_()) return false;
@@ -381,15 +279,15 @@ class ShapedSolve {
                 Eigen::MatrixXd* J) {
     J->resize(r0.size(), static_cast<int>(x.size()));
     for (std::size_t j = 0; j < x.size(); ++j) {
-      // The speed fraction starts at its upper bound 1: differences look down from it.
-      const bool speed = j < kPerAxis * active_.size() && j % kPerAxis == 5;
-      const double h = (speed ? -kDifferenceStep : kDifferenceStep) * unknown_scale(j);
+      // An unknown at its upper bound: differences look down from it.
+      const double h = (family_.starts_at_upper_bound(j) ? -kDifferenceStep : kDifferenceStep) *
+                       family_.unknown_scale(j);
       std::vector<double> xj = x;
       xj[j] += h;
       Eigen::VectorXd rj;
       double ignored = 0.0;
       if (!evaluate(xj, fraction, &rj, &ignored)) return false;
-      J->col(static_cast<int>(j)) = (rj - r0) / (h / unknown_scale(j));
+      J->col(static_cast<int>(j)) = (rj - r0) / (h / family_.unknown_scale(j));
     }
     return true;
   }
@@ -402,14 +300,14 @@ class ShapedSolve {
   bool shorten(std::vector<double>& x, double fraction, double* ratio, Eigen::MatrixXd* J) {
     const double period = longest_period_s(r_);
     double step = kFirstShorteningStep * period;
-    double duration = plan_at(x, fraction).duration_s();
+    double duration = family_.plan_at(x, fraction).duration_s();
     while (step >= kDurationResolution_s) {
       pinned_duration_s_ = duration - step;
       std::vector<double> trial = x;
       double trial_ratio = kInfeasible;
       Eigen::MatrixXd trial_J = *J;
       if (!solve(trial, fraction, kShortenedRatio, &trial_ratio, &trial_J)) return false;
-      const double trial_duration = plan_at(trial, fraction).duration_s();
+      const double trial_duration = family_.plan_at(trial, fraction).duration_s();
       if (trial_ratio <= kShortenedRatio && trial_duration < duration) {
         x = trial;
         *ratio = trial_ratio;
@@ -450,7 +348,7 @@ class ShapedSolve {
     const auto done = [&] {
       return *best_ratio <= target_ratio &&
              (!pinned_duration_s_ ||
-              std::abs(plan_at(x, fraction).duration_s() - *pinned_duration_s_) <=
+              std::abs(family_.plan_at(x, fraction).duration_s() - *pinned_duration_s_) <=
                   0.5 * kDurationResolution_s);
     };
     const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;
@@ -465,7 +363,7 @@ class ShapedSolve {
       const Eigen::VectorXd step = -normal.ldlt().solve(J.transpose() * r);
       std::vector<double> trial = x;
       for (std::size_t j = 0; j < x.size(); ++j) {
-        trial[j] += step(static_cast<int>(j)) * unknown_scale(j);
+        trial[j] += step(static_cast<int>(j)) * family_.unknown_scale(j);
       }
       Eigen::VectorXd rt;
       double trial_ratio = 0.0;
@@ -489,11 +387,11 @@ class ShapedSolve {
   }
 
   const ManeuverRequest& r_;
+  const SolveFamily& family_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
-  double ramp_s_{kMinRamp_s};
   std::vector<double> swing_allowance_rad_;  // per design cable, from the seed's swing peak
   std::optional<double> pinned_duration_s_;
   double window_periods_{kResidualWindowPeriods};  // residual window of the next flights
@@ -501,9 +399,9 @@ class ShapedSolve {
 
 }  // namespace
 
-ShapedSearchOutcome shaped_min_time(const ManeuverRequest& r,
+FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
                                     const std::function<bool()>& count_evaluation) {
-  return ShapedSolve(r, count_evaluation).run();
+  return FamilySolve(r, family, count_evaluation).run();
 }
 
 }  // namespace swingfree::detail

@@ -1,0 +1,26 @@
+// min_time in a command family (solve_family.hpp): per coast speed, fastest first, the family's
+// seed solved with the nonlinear crane in the loop so that the residual swing vanishes and each
+// joint holds its target (a damped Gauss-Newton solve on swing samples after tf, the joints'
+// mid-hold error and creep), then shortened by a continuation on the duration. The first coast
+// speed that meets the tolerances wins. Method: docs/optimizer.md.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "solve_family.hpp"
+
+namespace swingfree::detail {
+
+struct FamilySearchOutcome {
+  bool feasible{false};  // the plan meets every tolerance on every design cable length
+  ManeuverPlan plan;     // the best plan found (feasible or not)
+  std::string stop_reason;
+};
+
+// count_evaluation is called before every simulation of a plan; false stops the search
+// (cancellation or an exhausted budget).
+FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
+                                    const std::function<bool()>& count_evaluation);
+
+}  // namespace swingfree::detail

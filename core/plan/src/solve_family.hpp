@@ -1,0 +1,47 @@
+// A command family as the min_time solve (family_search.cpp) sees it: a vector of unknowns per
+// coast speed that decodes to a plan, the unknowns' scales, and weak pulls towards the shorter
+// plan. Families: shaped speed steps (shaped_family.cpp) and speed-limited pulses
+// (pulse_family.cpp).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "swingfree/plan/maneuver.hpp"
+
+namespace swingfree::detail {
+
+// Shortest ramp of a level change, s; at least two command samples, so the sampled history
+// (linear between samples) flies the same profile.
+constexpr double kMinRamp_s = 0.04;
+
+struct AxisSetup {
+  bool active{false};
+  double requested{0.0};     // end - start
+  double speed_limit{0.0};   // joint units per s
+  double tolerance{0.0};     // joint tolerance; also the scale of the commanded distance
+};
+
+// The request's axes as a family sees them; ideal actuators with saturation allowed take the
+// servo's saturated speed, which still bounds what a real crane can do.
+std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r);
+// The ramp every level change takes: kMinRamp_s, at least two command samples.
+double level_ramp_s(const ManeuverRequest& r);
+
+class SolveFamily {
+ public:
+  virtual ~SolveFamily() = default;
+  virtual const char* name() const = 0;
+  // The starting unknowns for a coast speed of `fraction` of the speed limit.
+  virtual std::vector<double> seed(double fraction) const = 0;
+  virtual ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const = 0;
+  // The size of a meaningful change of unknown j (the solve works in these units).
+  virtual double unknown_scale(std::size_t j) const = 0;
+  // Whether unknown j starts at its upper bound (finite differences then look down).
+  virtual bool starts_at_upper_bound(std::size_t j) const = 0;
+  // Weak residual rows that prefer the shorter plan among those meeting the tolerances.
+  virtual std::vector<double> pulls(const std::vector<double>& x) const = 0;
+};
+
+}  // namespace swingfree::detail
