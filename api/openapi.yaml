@@ -608,9 +608,9 @@ components:
           properties:
             saturation: {type: string, enum: [allowed, avoid]}
             basis:
-              description: "shaped_step (min_time only) or bang_coast_bang; null = the objective's own"
+              description: "piecewise_linear or shaped_step (min_time only) or bang_coast_bang; null = the objective's own (min_time: the shortest feasible plan of its two families)"
               oneOf:
-                - {type: string, enum: [bang_coast_bang, shaped_step]}
+                - {type: string, enum: [bang_coast_bang, shaped_step, piecewise_linear]}
                 - {type: 'null'}
             max_duration:
               description: "s; null = the optimizer's time horizon (slowest axis at its saturated speed plus six longest pendulum periods, at most 60 s)"

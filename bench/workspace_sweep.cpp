@@ -124,12 +124,12 @@ int main(int argc, char** argv) {
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
   std::optional<Basis> basis;
   if (argc > 3) {
-    for (Basis b : {Basis::shaped_step, Basis::bang_coast_bang}) {
+    for (Basis b : {Basis::piecewise_linear, Basis::shaped_step, Basis::bang_coast_bang}) {
       if (std::string(argv[3]) == basis_name(b)) basis = b;
     }
   }
   if (count <= 0 || (argc > 3 && !basis)) {
-    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED [shaped_step|bang_coast_bang]]]\n");
+    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED [piecewise_linear|shaped_step|bang_coast_bang]]]\n");
     return 2;
   }
   std::mt19937 rng(seed);

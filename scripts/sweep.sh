@@ -3,7 +3,8 @@
 # docs/optimizer.md (one line per maneuver goes to stderr).
 #
 #   scripts/sweep.sh [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis;
-#                                             BASIS: shaped_step or bang_coast_bang)
+#                                             BASIS: piecewise_linear, shaped_step or
+#                                             bang_coast_bang)
 #
 # Environment: BUILD_DIR (default build-bench).
 set -euo pipefail

@@ -100,9 +100,11 @@ Enum read_choice(const JsonObjectReader& reader, const char* key,
 
 constexpr std::array<const char*, 2> kObjectiveNames = {"residual", "min_time"};
 constexpr std::array<const char*, 2> kSaturationNames = {"allowed", "avoid"};
-constexpr std::array<const char*, 2> kBasisNames = {"bang_coast_bang", "shaped_step"};
+constexpr std::array<const char*, 3> kBasisNames = {"bang_coast_bang", "shaped_step",
+                                                    "piecewise_linear"};
 static_assert(static_cast<int>(Basis::bang_coast_bang) == 0 &&
-              static_cast<int>(Basis::shaped_step) == 1);
+              static_cast<int>(Basis::shaped_step) == 1 &&
+              static_cast<int>(Basis::piecewise_linear) == 2);
 static_assert(static_cast<int>(Objective::residual) == 0 &&
               static_cast<int>(Objective::min_time) == 1);
 static_assert(static_cast<int>(Saturation::allowed) == 0 &&
@@ -215,8 +217,15 @@ json maneuver_request_to_json(const ManeuverRequest& r) {
   detail::write_fields(std::span<const NumberField<ManeuverRequest>>(kOptionFields), r, options);
   round_numbers(options);
   options[kSaturationKey] = kSaturationNames[static_cast<int>(r.saturation)];
-  // The basis as planned: a request that leaves it out means the objective's own.
-  options[kBasisKey] = kBasisNames[static_cast<int>(plan_basis(r))];
+  // The basis as planned: a residual request that leaves it out means bang-coast-bang; a
+  // min_time one, the shortest of the min_time families (null).
+  if (r.basis) {
+    options[kBasisKey] = kBasisNames[static_cast<int>(*r.basis)];
+  } else {
+    options[kBasisKey] = r.objective == Objective::residual
+                             ? json(kBasisNames[static_cast<int>(Basis::bang_coast_bang)])
+                             : json(nullptr);
+  }
   options[kMaxDurationKey] =
       r.max_duration_s ? json(round_significant(*r.max_duration_s)) : json(nullptr);
   options[kRobustKey] =

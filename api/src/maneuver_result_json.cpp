@@ -54,6 +54,17 @@ json axis_to_json(Axis a, const AxisManeuver& m) {
            {"tf_s", s.tf_s()},
            {std::string("peak_rate") + unit + "_s",
             to_user(a, s.speed * std::max({1.0, s.first_level, s.last_level}))}};
+  } else if (m.basis == Basis::piecewise_linear) {
+    json rates = json::array();
+    double peak = 0.0;
+    for (double v : m.knots.knot_rates()) {
+      rates.push_back(to_user(a, v));
+      peak = std::max(peak, std::abs(v));
+    }
+    out = {{"knot_times_s", m.knots.knot_times_s()},
+           {std::string("knot_rates") + unit + "_s", std::move(rates)},
+           {"tf_s", m.tf_s()},
+           {std::string("peak_rate") + unit + "_s", to_user(a, peak)}};
   } else {
     const BangCoastBang& p = m.profile;
     out = {{"tp1_s", p.tp1_s},

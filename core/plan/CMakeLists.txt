@@ -8,6 +8,7 @@ swingfree_core_room(plan
     src/plan_encoding.cpp
     src/solve_family.cpp
     src/shaped_family.cpp
+    src/pulse_family.cpp
     src/family_search.cpp
     src/two_row_lp.cpp
     src/reference_duration.cpp

@@ -164,7 +164,7 @@ scenario_min_time_feasibility() {
     fail "paper case job: $(body)"
   expect_status "$(request GET "$(field .maneuver_url)")" 200 "GET paper case"
   jq -e '.result.solver.feasible and .result.duration_s < .result.duration_yardstick_s and
-         .result.request.options.max_duration == null and .result.axes.slew.basis == "shaped_step"' \
+         .result.request.options.max_duration == null and .result.axes.slew.basis == "piecewise_linear" and .result.duration_s <= 3.8' \
     "$WORK/body" > /dev/null || fail "paper case result: $(jq -c '.result | {duration_s, duration_yardstick_s, solver}' "$WORK/body")"
 
   local long='{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}}'

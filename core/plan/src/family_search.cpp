@@ -142,6 +142,7 @@ class FamilySolve {
       const ManeuverPlan plan = family_.plan_at(x, fraction);
       if (out.plan.duration_s() == 0.0 || ratio < best_ratio) {
         best_ratio = ratio;
+        out.worst_ratio = ratio;
         out.plan = plan;
       }
       if (ratio <= 1.0) {
@@ -151,6 +152,7 @@ class FamilySolve {
           break;
         }
         out.feasible = true;
+        out.worst_ratio = ratio;
         out.plan = family_.plan_at(x, fraction);
         char buf[200];
         std::snprintf(buf, sizeof buf,

@@ -15,6 +15,7 @@ namespace swingfree::detail {
 struct FamilySearchOutcome {
   bool feasible{false};  // the plan meets every tolerance on every design cable length
   ManeuverPlan plan;     // the best plan found (feasible or not)
+  double worst_ratio{0.0};  // its largest constraint ratio (tolerance units)
   std::string stop_reason;
 };
 

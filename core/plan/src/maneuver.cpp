@@ -14,17 +14,42 @@ const char* basis_name(Basis basis) {
   switch (basis) {
     case Basis::bang_coast_bang: return "bang_coast_bang";
     case Basis::shaped_step: return "shaped_step";
+    case Basis::piecewise_linear: return "piecewise_linear";
   }
   return "?";
 }
 
-RateProfile AxisManeuver::to_rate_profile() const {
-  return basis == Basis::shaped_step ? shaped.to_rate_profile() : profile.to_rate_profile();
+double AxisManeuver::tf_s() const {
+  switch (basis) {
+    case Basis::shaped_step: return shaped.tf_s();
+    case Basis::piecewise_linear: return knots.end_time_s();
+    case Basis::bang_coast_bang: break;
+  }
+  return profile.tf_s;
 }
 
-Basis plan_basis(const ManeuverRequest& r) {
-  if (r.basis) return *r.basis;
-  return r.objective == Objective::residual ? Basis::bang_coast_bang : Basis::shaped_step;
+double AxisManeuver::commanded_distance() const {
+  switch (basis) {
+    case Basis::shaped_step: return shaped.distance;
+    case Basis::piecewise_linear: return knots.integral_to(knots.end_time_s());
+    case Basis::bang_coast_bang: break;
+  }
+  return profile.distance;
+}
+
+RateProfile AxisManeuver::to_rate_profile() const {
+  switch (basis) {
+    case Basis::shaped_step: return shaped.to_rate_profile();
+    case Basis::piecewise_linear: return knots;
+    case Basis::bang_coast_bang: break;
+  }
+  return profile.to_rate_profile();
+}
+
+std::vector<Basis> planned_bases(const ManeuverRequest& r) {
+  if (r.basis) return {*r.basis};
+  if (r.objective == Objective::residual) return {Basis::bang_coast_bang};
+  return {Basis::piecewise_linear, Basis::shaped_step};
 }
 
 double ManeuverPlan::duration_s() const {
@@ -188,7 +213,7 @@ std::vector<RequestIssue> validate(const ManeuverRequest& r) {
                             *r.max_duration_s, bound)});
     }
   }
-  if (r.objective == Objective::residual && plan_basis(r) != Basis::bang_coast_bang) {
+  if (r.objective == Objective::residual && r.basis && *r.basis != Basis::bang_coast_bang) {
     out.push_back({"options.basis", "the residual objective plans in bang_coast_bang only"});
   }
   if (!std::isfinite(r.residual_tolerance_pct) || !(r.residual_tolerance_pct > 0.0)) {

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "family_search.hpp"
+#include "pulse_family.hpp"
 #include "shaped_family.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/reference_duration.hpp"
@@ -29,6 +31,9 @@ constexpr nlopt_algorithm kLocalAlgorithm = NLOPT_LN_BOBYQA;
 // 4.95 s on the paper case.
 constexpr double kResidualFtolRel = 1e-4;
 constexpr double kMinTimeFtolRel = 1e-6;
+// min_time stops trying further families once a feasible plan is within this factor of the
+// reference duration (the speed-limited optimum).
+constexpr double kCloseToReference = 1.05;
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
@@ -413,24 +418,53 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
   return true;
 }
 
-// min_time in the request's basis: shaped speed steps (a few dozen simulations) or the
-// bang-coast-bang continuation.
+// One min_time family's solve (family_search.hpp).
+detail::FamilySearchOutcome minimize_time_in_family(Search& search, const ManeuverRequest& r,
+                                                    Basis basis) {
+  const auto count = [&search] { return search.count_evaluation(); };
+  if (basis == Basis::shaped_step) return detail::family_min_time(r, detail::ShapedFamily(r), count);
+  return detail::family_min_time(r, detail::PulseFamily(r), count);
+}
+
+// min_time in the request's families, in order: the shortest feasible plan wins; without one,
+// the plan closest to feasible. A feasible plan within kCloseToReference of the reference
+// duration ends the search, since no family can do much better.
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
-                           const OptimizerSettings& settings, SolverInfo* info) {
-  if (plan_basis(r) == Basis::shaped_step) {
-    const detail::ShapedFamily family(r);
-    const detail::FamilySearchOutcome shaped =
-        detail::family_min_time(r, family, [&search] { return search.count_evaluation(); });
-    info->global_algorithm = "zero-vibration shaped speed steps";
-    info->local_algorithm = "damped Gauss-Newton on the residual swing";
-    info->stop_reason = shaped.stop_reason;
-    return shaped.plan;
+                           const OptimizerSettings& settings, double reference_s,
+                           SolverInfo* info) {
+  std::optional<detail::FamilySearchOutcome> best;
+  Basis best_basis = Basis::bang_coast_bang;
+  std::string tried;
+  for (Basis basis : planned_bases(r)) {
+    if (search.cancelled() || search.budget_spent()) break;
+    detail::FamilySearchOutcome out;
+    if (basis == Basis::bang_coast_bang) {
+      out.feasible =
+          minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
+      out.worst_ratio = out.feasible ? 1.0 : 1e9;
+    } else {
+      out = minimize_time_in_family(search, r, basis);
+    }
+    tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
+    const bool better = !best || (out.feasible && !best->feasible) ||
+                        (out.feasible && out.plan.duration_s() < best->plan.duration_s()) ||
+                        (!out.feasible && !best->feasible && out.worst_ratio < best->worst_ratio);
+    if (better) {
+      best = std::move(out);
+      best_basis = basis;
+    }
+    if (best->feasible && best->plan.duration_s() <= kCloseToReference * reference_s) break;
   }
-  ManeuverPlan plan;
-  info->global_algorithm = "paper seeds + Halton start set";
-  info->local_algorithm = nlopt_algorithm_to_string(kLocalAlgorithm);
-  minimize_time_bang_coast_bang(search, r, settings, &plan, &info->stop_reason);
-  return plan;
+  if (!best) {
+    info->stop_reason = "cancelled or evaluation budget reached";
+    return {};
+  }
+  info->global_algorithm = "families tried: " + tried;
+  info->local_algorithm = best_basis == Basis::bang_coast_bang
+                              ? nlopt_algorithm_to_string(kLocalAlgorithm)
+                              : "damped Gauss-Newton on the residual swing";
+  info->stop_reason = best->stop_reason;
+  return best->plan;
 }
 
 }  // namespace
@@ -466,16 +500,16 @@ ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progre
   const auto t0 = std::chrono::steady_clock::now();
   Search search(r, progress, settings);
   ManeuverResult result;
+  result.reference_duration_s = reference_duration_s(r);
   if (r.objective == Objective::residual) {
     result.solver.global_algorithm = "paper seeds + Halton start set";
     result.solver.local_algorithm = nlopt_algorithm_to_string(kLocalAlgorithm);
     const Candidate best = minimize_residual(search, r, settings, &result.solver.stop_reason);
     result.plan = search.encoding().decode(best.x.data(), best.time_limit_s);
   } else {
-    result.plan = minimize_time(search, r, settings, &result.solver);
+    result.plan = minimize_time(search, r, settings, result.reference_duration_s, &result.solver);
   }
   result.duration_s = result.plan.duration_s();
-  result.reference_duration_s = reference_duration_s(r);
   result.metrics_model = evaluate_plan(r, result.plan, r.model);
   if (r.model.actuators.model == ActuatorModel::servo) {
     result.metrics_servo = result.metrics_model;

@@ -104,7 +104,7 @@ TEST(ManeuverRequestJson, SamePhysicsGivesByteIdenticalCanonicalForm) {
   // Every default spelled out, integers as floats, keys in another order.
   same.push_back(json::parse(R"({"options": {"sample_hz": 100.0, "robust_cable_length": null,
       "cable_tolerance_m": 0.002, "position_tolerance_deg": 0.1, "residual_tolerance_pct": 1,
-      "max_duration": null, "basis": "shaped_step", "saturation": "allowed"},
+      "max_duration": null, "basis": null, "saturation": "allowed"},
       "objective": "min_time",
       "end": {"hoist": 1, "luff": 35.0, "slew": 40.0}, "start": {"luff": 65.0, "slew": 0.0,
       "hoist": 1.0}})"));
@@ -134,6 +134,8 @@ TEST(ManeuverRequestJson, EveryParameterChangeChangesTheCanonicalForm) {
        std::vector<std::pair<std::string, json>>{{"saturation", "avoid"},
                                                  {"max_duration", 4.71},
                                                  {"basis", "bang_coast_bang"},
+                                                 {"basis", "shaped_step"},
+                                                 {"basis", "piecewise_linear"},
                                                  {"residual_tolerance_pct", 1.01},
                                                  {"position_tolerance_deg", 0.11},
                                                  {"cable_tolerance_m", 0.0021},
@@ -338,8 +340,10 @@ TEST(ManeuverResultJson, CarriesPlanMetricsCommandsAndSolverInUserUnits) {
 }
 
 TEST(ManeuverResultJson, ShapedStepsCarryTheirLevelsFeasibilityAndYardstick) {
-  // Default options: min_time over shaped steps, the optimizer's own time horizon.
-  const ManeuverRequest r = parse_maneuver_request(paper_body());
+  // min_time over shaped steps, the optimizer's own time horizon.
+  json body = paper_body();
+  body["options"] = {{"basis", "shaped_step"}};
+  const ManeuverRequest r = parse_maneuver_request(body);
   EXPECT_FALSE(r.max_duration_s.has_value());
   const ManeuverResult res = optimize(r);
   const json j = maneuver_result_to_json(r, res);
@@ -361,6 +365,34 @@ TEST(ManeuverResultJson, ShapedStepsCarryTheirLevelsFeasibilityAndYardstick) {
   EXPECT_EQ(j["reference_duration_s"].get<double>(), reference_duration_s(r));
 }
 
+TEST(ManeuverResultJson, PiecewiseLinearAxesCarryTheirKnots) {
+  // Default options: min_time tries its families; on the paper case the pulses win.
+  const ManeuverRequest r = parse_maneuver_request(paper_body());
+  const ManeuverResult res = optimize(r);
+  const json j = maneuver_result_to_json(r, res);
+  EXPECT_TRUE(j["request"]["options"]["basis"].is_null());
+  for (Axis a : {Axis::slew, Axis::luff}) {
+    const json& axis = j["axes"][a == Axis::slew ? "slew" : "luff"];
+    const RateProfile& knots = res.plan.of(a).knots;
+    ASSERT_EQ(axis["basis"], "piecewise_linear");
+    ASSERT_EQ(axis["knot_times_s"].size(), knots.knot_times_s().size());
+    ASSERT_EQ(axis["knot_rates_deg_s"].size(), knots.knot_rates().size());
+    double peak_deg_s = 0.0;
+    for (std::size_t k = 0; k < knots.knot_rates().size(); ++k) {
+      EXPECT_EQ(axis["knot_times_s"][k].get<double>(), knots.knot_times_s()[k]);
+      EXPECT_NEAR(axis["knot_rates_deg_s"][k].get<double>(), rad_to_deg(knots.knot_rates()[k]),
+                  1e-9);
+      peak_deg_s = std::max(peak_deg_s, std::abs(axis["knot_rates_deg_s"][k].get<double>()));
+    }
+    EXPECT_EQ(axis["tf_s"].get<double>(), knots.end_time_s());
+    EXPECT_NEAR(axis["peak_rate_deg_s"].get<double>(), peak_deg_s, 1e-9);
+    // Ends at rest: the command history's last rate is zero.
+    EXPECT_EQ(knots.knot_rates().back(), 0.0);
+  }
+  EXPECT_NEAR(j["axes"]["slew"]["commanded_distance_deg"].get<double>(),
+              rad_to_deg(res.plan.of(Axis::slew).commanded_distance()), 1e-9);
+}
+
 TEST(ManeuverRequestJson, MaxDurationMayBeNullOrAbsentButNotOutOfRange) {
   json b = paper_body();
   b["options"] = {{"max_duration", nullptr}};
@@ -370,7 +402,7 @@ TEST(ManeuverRequestJson, MaxDurationMayBeNullOrAbsentButNotOutOfRange) {
                      "must be in (0, 60] s or null, got 61");
   b["options"] = {{"basis", "zero_vibration"}};
   EXPECT_INPUT_ERROR(parse_maneuver_request(b), code::invalid_value, "options.basis",
-                     "must be one of \"bang_coast_bang\", \"shaped_step\"");
+                     "must be one of \"bang_coast_bang\", \"shaped_step\", \"piecewise_linear\"");
   b["options"] = {{"basis", "shaped_step"}};
   b["objective"] = "residual";
   EXPECT_INPUT_ERROR(parse_maneuver_request(b), code::invalid_value, "options.basis",

@@ -34,8 +34,12 @@ TEST(MinTime, PaperCaseWithDefaultOptionsBeatsThePaperAndTheYardstick) {
     // On target from one period after tf on, not just at the window end.
     EXPECT_LE(rad_to_deg(m.held_joint_error[a]), 0.1);
   }
+  // The speed-limited optimum (reference_duration_test.cpp) is 3.46 s: the pulses placed as it
+  // places them come within 5 % (measured 3.58 s), below the 3.8 s that is 20 % under the paper.
+  EXPECT_EQ(res.plan.of(Axis::slew).basis, Basis::piecewise_linear);
+  EXPECT_LE(res.duration_s, 3.8);
+  EXPECT_LE(res.duration_s, 1.05 * res.reference_duration_s);
   // Landing the slew needs more than the requested 40 deg: the dead-zone stops it short.
-  EXPECT_EQ(res.plan.of(Axis::slew).basis, Basis::shaped_step);
   EXPECT_GT(res.plan.of(Axis::slew).commanded_distance(), deg_to_rad(40.0));
   // Done for good within about a period of the command's end (period 2.006 s at 1 m).
   EXPECT_GE(m.settle_time_s, res.duration_s);

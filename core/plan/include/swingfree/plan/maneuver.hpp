@@ -1,6 +1,6 @@
 // A maneuver request (move the crane from one joint configuration to another, swing-free) and the
 // plan that answers it: one command per moving axis, a bang-coast-bang profile (the seed paper's
-// basis) or a shaped speed step. SI units and radians.
+// basis), a shaped speed step or a piecewise-linear rate history. SI units and radians.
 #pragma once
 
 #include <array>
@@ -45,6 +45,9 @@ struct CableInterval {
 enum class Basis {
   bang_coast_bang,  // the seed paper's: one acceleration pulse, coast, one deceleration pulse
   shaped_step,      // a speed step with two-step rise and fall (shaped_step.hpp)
+  // A piecewise-linear rate history per axis: trapezoidal pulses at the coast speed, placed as
+  // the speed-limited optimum places them (reference_duration.hpp)
+  piecewise_linear,
 };
 const char* basis_name(Basis basis);
 
@@ -57,7 +60,7 @@ struct ManeuverRequest {
   CraneModel model{paper_servo_model()};  // the model the optimizer simulates
   Objective objective{Objective::min_time};
   Saturation saturation{Saturation::allowed};
-  // The command family; without it the objective's own (plan_basis()).
+  // The command family; without it the objective's own (planned_bases()).
   std::optional<Basis> basis{};
   // Bound on every axis' command end tf; without it the optimizer picks time_horizon_s().
   std::optional<double> max_duration_s{};
@@ -79,12 +82,11 @@ struct AxisManeuver {
   Basis basis{Basis::bang_coast_bang};
   BangCoastBang profile{};  // with Basis::bang_coast_bang
   ShapedStep shaped{};      // with Basis::shaped_step
+  RateProfile knots{};      // with Basis::piecewise_linear: rad/s or m/s, ending at tf at zero
   double requested_distance{0.0};  // rad (slew, luff) or m (hoist)
 
-  double tf_s() const { return basis == Basis::shaped_step ? shaped.tf_s() : profile.tf_s; }
-  double commanded_distance() const {
-    return basis == Basis::shaped_step ? shaped.distance : profile.distance;
-  }
+  double tf_s() const;
+  double commanded_distance() const;
   RateProfile to_rate_profile() const;
 };
 
@@ -98,9 +100,10 @@ struct ManeuverPlan {
   JointCommands commands() const;
 };
 
-// The basis a request is planned in: the one asked for, else bang-coast-bang for the residual
-// objective (the seed paper's problem) and shaped steps for min_time.
-Basis plan_basis(const ManeuverRequest& r);
+// The families a request is planned in, in the order tried: the one asked for; else
+// bang-coast-bang for the residual objective (the seed paper's problem) and for min_time
+// speed-limited pulses, then shaped steps, the shortest feasible plan winning.
+std::vector<Basis> planned_bases(const ManeuverRequest& r);
 
 // Joint value of an axis in a configuration: rad (slew, luff) or m (hoist).
 double joint_value(const StartConfiguration& c, Axis a);
