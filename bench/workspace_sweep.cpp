@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
     }
   }
   if (count <= 0 || (argc > 3 && !basis)) {
-    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED [piecewise_linear|shaped_step|bang_coast_bang]]]\n");
+    std::fprintf(stderr, "usage: workspace_sweep [COUNT [SEED [piecewise_linear|shaped_step|"
+                         "bang_coast_bang]]]\n");
     return 2;
   }
   std::mt19937 rng(seed);

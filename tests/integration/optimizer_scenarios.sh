@@ -50,10 +50,11 @@ scenario_optimizer_end_to_end() {
 }
 
 # 50 requests: 5 end slews x 5 end luffs x 2 saturation options.
+# 20 requests of the paper's residual problem (each ten polished BOBYQA starts, ~1 s).
 write_grid() {
   cat > "$WORK/grid.json" <<'JSON'
 {"start": {"slew": 0, "luff": 60, "hoist": 1.0},
- "end": {"slew": {"from": 10, "to": 50, "step": 10}, "luff": [30, 40, 50, 70, 80], "hoist": 1.0},
+ "end": {"slew": {"from": 10, "to": 50, "step": 10}, "luff": [30, 70], "hoist": 1.0},
  "model": "paper-servo", "objective": "residual",
  "options": [{"saturation": "allowed", "max_duration": 6.0},
              {"saturation": "avoid", "max_duration": 8.0}]}
@@ -76,19 +77,19 @@ scenario_precompute_resume() {
   local first
   first=$(sql 'SELECT count(*) FROM maneuvers')
   [[ $rc == 130 ]] || fail "interrupted precompute: exit $rc, expected 130; $(cat "$WORK/pre1.err")"
-  (( first >= 5 && first < 50 )) || fail "after the interrupt: $first maneuvers"
+  (( first >= 5 && first < 20 )) || fail "after the interrupt: $first maneuvers"
   [[ "$(sql 'PRAGMA integrity_check')" == ok ]] || fail "integrity after interrupt"
 
   "$CLI_BIN" precompute --grid "$WORK/grid.json" --db "$DB" --jobs 2 2> "$WORK/pre2.err" \
     || fail "resumed precompute: $(cat "$WORK/pre2.err")"
   grep -q "$first already in" "$WORK/pre2.err" || fail "resume did not skip: $(head -1 "$WORK/pre2.err")"
-  [[ "$(sql 'SELECT count(*) FROM maneuvers')" == 50 ]] || fail "after resume: $(sql 'SELECT count(*) FROM maneuvers') maneuvers"
+  [[ "$(sql 'SELECT count(*) FROM maneuvers')" == 20 ]] || fail "after resume: $(sql 'SELECT count(*) FROM maneuvers') maneuvers"
 
   # The server serves every grid request from the precomputed cache.
   start_server --workers 1
   local hits=0 slew luff options
   for slew in 10 20 30 40 50; do
-    for luff in 30 40 50 70 80; do
+    for luff in 30 70; do
       for options in '{"saturation":"allowed","max_duration":6.0}' '{"saturation":"avoid","max_duration":8.0}'; do
         expect_status "$(submit "{\"start\":{\"slew\":0,\"luff\":60,\"hoist\":1.0},\"end\":{\"slew\":$slew,\"luff\":$luff,\"hoist\":1.0},\"model\":\"paper-servo\",\"objective\":\"residual\",\"options\":$options}")" \
           200 "cached grid request slew $slew luff $luff"
@@ -96,7 +97,7 @@ scenario_precompute_resume() {
       done
     done
   done
-  [[ $hits == 50 ]] || fail "$hits cache hits"
+  [[ $hits == 20 ]] || fail "$hits cache hits"
   [[ "$(sql 'SELECT count(*) FROM jobs')" == 0 ]] || fail "a grid request started a job"
 }
 

@@ -90,6 +90,9 @@ RateProfile on_sample_grid(const std::vector<double>& t, const std::vector<doubl
 
 PulseFamily::PulseFamily(const ManeuverRequest& r)
     : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)) {
+  ManeuverRequest unbounded = r;
+  unbounded.max_duration_s.reset();
+  horizon_s_ = time_horizon_s(unbounded);
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
@@ -139,15 +142,15 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
     // In order, ramps apart: a solve step that crosses pulses cannot reorder the knots.
     double earliest_s = ramp_s_;
     for (int p = 0; p < layout[k]; ++p, j += 2) {
-      Pulse pulse{std::max(x[j], earliest_s), 0.0};
-      pulse.end_s = std::max(x[j + 1], pulse.start_s);
+      Pulse pulse{std::clamp(x[j], earliest_s, std::max(earliest_s, horizon_s_)), 0.0};
+      pulse.end_s = std::clamp(x[j + 1], pulse.start_s, std::max(pulse.start_s, horizon_s_));
       append_pulse(pulse, rate, ramp_s_, &t, &v);
       earliest_s = t.back() + ramp_s_;
     }
     if (t.back() > last_end_s) last = i, last_end_s = t.back();
   }
   // The hold follows the axis that ends last.
-  knots[last].first.push_back(last_end_s + std::max(0.0, x.back()));
+  knots[last].first.push_back(last_end_s + std::clamp(x.back(), 0.0, horizon_s_));
   knots[last].second.push_back(0.0);
   for (int i : active_) {
     plan.axis[i].basis = Basis::piecewise_linear;

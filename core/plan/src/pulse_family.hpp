@@ -27,6 +27,9 @@ class PulseFamily final : public SolveFamily {
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
   double ramp_s_{kMinRamp_s};
+  // Pulse times and the hold stay within the request's own time horizon (the one without
+  // max_duration): a solve step cannot send a pulse, and every later simulation, far out.
+  double horizon_s_{0.0};
   // Pulses per active axis for each coast speed seeded: the optimum's pulse count depends on
   // the speed, and plan_at() decodes x in the layout its seed had.
   mutable std::map<double, std::vector<int>> pulses_;

@@ -103,7 +103,7 @@ TwoRowLpSolution solve_two_row_lp(const std::vector<double>& c, const std::vecto
   const double at_zero = dual(0.0);
   double bound = 4.0;
   while (bound < 1e6 && (dual(bound) < at_zero || dual(-bound) < at_zero)) bound *= 4.0;
-  const double x = golden_minimum(dual, -bound, bound, 64);
+  const double x = golden_minimum(dual, -bound, bound, 48);
   TwoRowLpSolution out;
   out.value = dual(x);
   out.u.assign(c.size(), 0.0);

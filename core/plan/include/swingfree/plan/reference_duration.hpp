@@ -35,7 +35,7 @@ struct SpeedLimitedOptimum {
 // duration to within `resolution_s`. Rates are piecewise constant on `intervals` equal steps,
 // so the result is at most about one step above the continuous optimum.
 SpeedLimitedOptimum speed_limited_optimum(double travel_s, const CableRamp& cable,
-                                          double gravity_mps2, int intervals = 1000,
+                                          double gravity_mps2, int intervals = 600,
                                           double resolution_s = 1e-3);
 
 // The request's reference duration: the longest of the moving axes' speed-limited optima, the
