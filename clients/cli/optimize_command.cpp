@@ -25,11 +25,13 @@ constexpr int kInfeasibleExitCode = 3;
 const CommandSpec& optimize_spec() {
   static const CommandSpec spec{
       "optimize",
-      "Optimize a swing-free maneuver (per axis a shaped speed step or a bang-coast-bang\n"
-      "command, the crane simulation in the loop) and write the result JSON: basis parameters,\n"
-      "duration, metrics on the optimization model and on the servo model, command history,\n"
-      "solver info. min_time (the default) finds the shortest plan that meets the tolerances;\n"
-      "without options.max_duration the time horizon follows from the request.",
+      "Optimize a swing-free maneuver (per axis speed-limited pulses, a shaped speed step or\n"
+      "a bang-coast-bang command, the crane simulation in the loop) and write the result JSON:\n"
+      "basis parameters, duration, the reference duration (the speed-limited optimum of the\n"
+      "linear pendulum), metrics on the optimization model and on the servo model, command\n"
+      "history, solver info. min_time (the default) finds the shortest plan that meets the\n"
+      "tolerances, in both of its families unless options.basis names one; without\n"
+      "options.max_duration the time horizon follows from the request.",
       {
           {"request", "FILE",
            "request JSON: start, end (slew deg, luff deg, hoist m), model, objective "
@@ -54,9 +56,10 @@ const CommandSpec& optimize_spec() {
 void print_summary(const ManeuverResult& res) {
   const ManeuverMetrics& s = res.metrics_servo;
   std::fprintf(stderr,
-               "optimize: %.3f s maneuver; on the servo model residual %.3g %% / %.3g %% "
-               "(tangential / radial); %d evaluations in %.2f s (%s)\n",
-               res.duration_s, s.residual_fraction_tangential_pct, s.residual_fraction_radial_pct,
+               "optimize: %.3f s maneuver (reference %.3f s); on the servo model residual %.3g %% "
+               "/ %.3g %% (tangential / radial); %d evaluations in %.2f s (%s)\n",
+               res.duration_s, res.reference_duration_s, s.residual_fraction_tangential_pct,
+               s.residual_fraction_radial_pct,
                res.solver.evaluations, res.solver.wall_time_s, res.solver.stop_reason.c_str());
   for (const std::string& v : res.solver.violations) {
     std::fprintf(stderr, "optimize: tolerance missed: %s\n", v.c_str());

@@ -41,7 +41,7 @@ case $scenario in
     # `swingfree simulate`, reproduces the metrics the result predicts on the servo model.
     "$swingfree" optimize --request "$examples/paper_request.json" --out m.json \
       --commands-csv cmd.csv 2>stderr.txt
-    grep -q 'maneuver; on the servo model residual' stderr.txt || fail "no summary on stderr"
+    grep -q 'maneuver (reference [0-9.]* s); on the servo model residual' stderr.txt || fail "no summary on stderr"
     [[ $(head -1 cmd.csv) == "t,cmd_slew_rate,cmd_luff_rate,cmd_hoist_rate" ]] || fail "CSV header"
     [[ $(jq '.commands.t | length' m.json) -eq $(($(wc -l <cmd.csv) - 1)) ]] || fail "CSV rows"
     [[ $(jq -r '.request.objective' m.json) == min_time ]] || fail "request not echoed"

@@ -1,7 +1,10 @@
 // min_time on the paper case: faster than the paper's 4.66 s and than the duration yardstick,
-// swing-free and where it was asked, with default options; and the bang-coast-bang
-// continuation that the basis option still offers.
+// swing-free and where it was asked, with default options; hoisting both ways; and the
+// bang-coast-bang continuation that the basis option still offers.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
 
 #include "paper_case.hpp"
 #include "swingfree/plan/optimizer.hpp"
@@ -61,6 +64,30 @@ TEST(MinTime, BangCoastBangMoreChainsNeverLengthenTheManeuver) {
   EXPECT_GT(two_chains.solver.evaluations, one_chain.solver.evaluations);
   EXPECT_LE(two_chains.metrics_servo.residual_of_peak_pct, r.residual_tolerance_pct);
   EXPECT_LE(rad_to_deg(two_chains.metrics_servo.held_joint_error[0]), 0.1);
+}
+
+// Hoisting changes the period while the axes move: the families time their pulses and steps with
+// the period the swing has at that moment (the reference's time-varying pendulum), lengthening
+// and shortening alike. Measured: 1.03-1.04 of the reference.
+TEST(MinTime, HoistingEitherWayEndsSwingFreeNearTheReference) {
+  const std::array<std::array<StartConfiguration, 2>, 4> moves{{
+      {{{0.0, deg_to_rad(45.0), 0.8}, {deg_to_rad(30.0), deg_to_rad(45.0), 1.2}}},
+      {{{0.0, deg_to_rad(45.0), 1.2}, {deg_to_rad(30.0), deg_to_rad(45.0), 0.8}}},
+      {{{0.0, deg_to_rad(45.0), 0.8}, {0.0, deg_to_rad(65.0), 1.1}}},
+      {{{0.0, deg_to_rad(45.0), 1.1}, {0.0, deg_to_rad(65.0), 0.8}}},
+  }};
+  for (const auto& [start, end] : moves) {
+    ManeuverRequest r;
+    r.start = start;
+    r.end = end;
+    const ManeuverResult res = optimize(r);
+    SCOPED_TRACE(::testing::Message() << "cable " << start.cable_m << " -> " << end.cable_m);
+    ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+    EXPECT_LE(res.metrics_servo.residual_of_peak_pct, 1.0);
+    EXPECT_LE(std::abs(res.metrics_servo.final_joint_error[2]), r.cable_tolerance_m);
+    for (int a = 0; a < 2; ++a) EXPECT_LE(rad_to_deg(res.metrics_servo.held_joint_error[a]), 0.1);
+    EXPECT_LE(res.duration_s, 1.06 * res.reference_duration_s);
+  }
 }
 
 }  // namespace
