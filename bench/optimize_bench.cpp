@@ -1,10 +1,10 @@
 // Wall time and cost evaluations of one optimization of the seed paper's test maneuver (slew
 // 0 -> 40 deg, luff 65 -> 35 deg, 1 m cable) on the servo model with saturation allowed:
 // BM_OptimizeResidual (the paper's problem, bang-coast-bang, max_duration 4.7 s) and
-// BM_OptimizeMinTime (default options: shaped steps, no max_duration). Each iteration is a full
-// optimize() call. BM_MinTimeOverBounds: min_time in the bang-coast-bang basis from the nine
-// max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms), kept out of
-// the `Optimize` filter because it takes ~8 s. The workspace sweep is workspace_sweep.cpp.
+// BM_OptimizeMinTime (default options: both min_time families, no max_duration). Each iteration
+// is a full optimize() call. BM_MinTimeOverBounds: min_time in the bang-coast-bang basis from
+// the nine max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms),
+// kept out of the `Optimize` filter because it takes ~8 s. The workspace sweep is workspace_sweep.cpp.
 #include <benchmark/benchmark.h>
 
 #include <optional>
@@ -15,7 +15,7 @@ namespace swingfree {
 namespace {
 
 ManeuverRequest paper_request(Objective objective, std::optional<double> max_duration_s,
-                              Basis basis) {
+                              std::optional<Basis> basis) {
   ManeuverRequest r;
   r.start = {0.0, deg_to_rad(65.0), 1.0};
   r.end = {deg_to_rad(40.0), deg_to_rad(35.0), 1.0};
@@ -44,7 +44,7 @@ void BM_OptimizeResidual(benchmark::State& state) {
   run(state, paper_request(Objective::residual, 4.7, Basis::bang_coast_bang));
 }
 void BM_OptimizeMinTime(benchmark::State& state) {
-  run(state, paper_request(Objective::min_time, std::nullopt, Basis::shaped_step));
+  run(state, paper_request(Objective::min_time, std::nullopt, std::nullopt));
 }
 void BM_MinTimeOverBounds(benchmark::State& state) {
   run(state, paper_request(Objective::min_time, static_cast<double>(state.range(0)) / 100.0,
