@@ -22,6 +22,11 @@ namespace {
 // first; the first that meets the tolerances wins. Below 1: the servo keeps voltage headroom
 // for its integral path; slower: the joints' position loops leave less creep after tf.
 constexpr double kSpeedFractions[] = {0.97, 0.93, 0.88, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3};
+// When another family follows, slower coasts stop being tried after kStalledCoasts of them in a
+// row left the worst constraint ratio above kProgress of the best so far: the tolerance they
+// miss does not yield to speed (a small move's residual against the dead-zone, for one).
+constexpr double kProgress = 0.9;
+constexpr int kStalledCoasts = 2;
 // The solve stops once every constraint ratio is at most this: margin for a crane that is not
 // exactly the model.
 constexpr double kTargetRatio = 0.4;
@@ -109,10 +114,10 @@ class FlightSink final : public SampleSink {
 
 class FamilySolve {
  public:
-  FamilySolve(const ManeuverRequest& r, const SolveFamily& family,
+  FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
               const std::function<bool()>& count_evaluation)
-      : r_(r), family_(family), count_(count_evaluation), cables_(design_cable_lengths(r)),
-        axes_(axis_setups(r)) {
+      : r_(r), family_(family), exhaustive_(exhaustive), count_(count_evaluation),
+        cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {
     for (int i = 0; i < kAxisCount; ++i) {
       if (axes_[i].active) active_.push_back(i);
     }
@@ -129,6 +134,7 @@ class FamilySolve {
     ManeuverRequest unbounded = r_;
     unbounded.max_duration_s.reset();
     const double horizon_s = time_horizon_s(unbounded);
+    int stalled = 0;  // slower coasts in a row that brought no progress
     for (double fraction : kSpeedFractions) {
       std::vector<double> x = family_.seed(fraction);
       double ratio = kInfeasible;
@@ -140,6 +146,8 @@ class FamilySolve {
         break;
       }
       const ManeuverPlan plan = family_.plan_at(x, fraction);
+      // Slower coasts are worth trying while they bring the plans closer to the tolerances.
+      stalled = ratio < kProgress * best_ratio ? 0 : stalled + 1;
       if (out.plan.duration_s() == 0.0 || ratio < best_ratio) {
         best_ratio = ratio;
         out.worst_ratio = ratio;
@@ -163,6 +171,7 @@ class FamilySolve {
         return out;
       }
       if (plan.duration_s() > horizon_s) break;  // slower coasts only take longer
+      if (!exhaustive_ && stalled >= kStalledCoasts) break;
     }
     if (out.stop_reason.empty()) {
       out.stop_reason = std::string("no plan of ") + family_.name() + " met the tolerances";
@@ -390,6 +399,7 @@ class FamilySolve {
 
   const ManeuverRequest& r_;
   const SolveFamily& family_;
+  bool exhaustive_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
   std::array<AxisSetup, kAxisCount> axes_{};
@@ -402,8 +412,9 @@ class FamilySolve {
 }  // namespace
 
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
+                                    bool exhaustive,
                                     const std::function<bool()>& count_evaluation) {
-  return FamilySolve(r, family, count_evaluation).run();
+  return FamilySolve(r, family, exhaustive, count_evaluation).run();
 }
 
 }  // namespace swingfree::detail

@@ -19,9 +19,11 @@ struct FamilySearchOutcome {
   std::string stop_reason;
 };
 
-// count_evaluation is called before every simulation of a plan; false stops the search
-// (cancellation or an exhausted budget).
+// exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
+// ones stop once they bring no progress. count_evaluation is called before every simulation of
+// a plan; false stops the search (cancellation or an exhausted budget).
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
+                                    bool exhaustive,
                                     const std::function<bool()>& count_evaluation);
 
 }  // namespace swingfree::detail

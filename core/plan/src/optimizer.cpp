@@ -418,12 +418,14 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
   return true;
 }
 
-// One min_time family's solve (family_search.hpp).
+// One min_time family's solve (family_search.hpp); `last`: no other family follows.
 detail::FamilySearchOutcome minimize_time_in_family(Search& search, const ManeuverRequest& r,
-                                                    Basis basis) {
+                                                    Basis basis, bool last) {
   const auto count = [&search] { return search.count_evaluation(); };
-  if (basis == Basis::shaped_step) return detail::family_min_time(r, detail::ShapedFamily(r), count);
-  return detail::family_min_time(r, detail::PulseFamily(r), count);
+  if (basis == Basis::shaped_step) {
+    return detail::family_min_time(r, detail::ShapedFamily(r), last, count);
+  }
+  return detail::family_min_time(r, detail::PulseFamily(r), last, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
@@ -435,7 +437,8 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
   std::optional<detail::FamilySearchOutcome> best;
   Basis best_basis = Basis::bang_coast_bang;
   std::string tried;
-  for (Basis basis : planned_bases(r)) {
+  const std::vector<Basis> bases = planned_bases(r);
+  for (Basis basis : bases) {
     if (search.cancelled() || search.budget_spent()) break;
     detail::FamilySearchOutcome out;
     if (basis == Basis::bang_coast_bang) {
@@ -443,7 +446,7 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
           minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
       out.worst_ratio = out.feasible ? 1.0 : 1e9;
     } else {
-      out = minimize_time_in_family(search, r, basis);
+      out = minimize_time_in_family(search, r, basis, basis == bases.back());
     }
     tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
     const bool better = !best || (out.feasible && !best->feasible) ||
