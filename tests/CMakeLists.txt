@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 # One GoogleTest executable per layer; gtest_discover_tests makes each test its own CTest entry.
+add_subdirectory(independent_crane)
 add_subdirectory(unit/sim)
 add_subdirectory(unit/plan)
 add_subdirectory(unit/diagnose)
