@@ -35,6 +35,11 @@ add_library(swingfree_server_lib
   src/session_score.cpp
   src/session_routes.cpp
   src/web_root.cpp
+  src/request_framing.cpp
+  src/buffered_socket_stream.cpp
+  src/guarded_server.cpp
+  src/access_log.cpp
+  src/access_control.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 add_library(swingfree::server ALIAS swingfree_server_lib)

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "access_log.hpp"
 #include "route_handlers.hpp"
 #include "swingfree/api/input_error.hpp"
 #include "swingfree/server/routes.hpp"
@@ -65,22 +66,24 @@ void on_exception(const httplib::Request&, httplib::Response& res, std::exceptio
 
 // Errors cpp-httplib produces itself (no route, body too large, malformed request) get the
 // same JSON error body; responses that already have one are left alone.
-httplib::Server::HandlerResponse on_error(const httplib::Request& req, httplib::Response& res) {
-  if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-  switch (res.status) {
-    case 404: set_error(res, 404, "not_found", "no route for " + req.method + " " + req.path,
-                        req.path); break;
-    case 413: set_error(res, 413, "payload_too_large",
-                        "request body exceeds " + std::to_string(kMaxBodyBytes) + " bytes",
-                        ""); break;
-    default: set_error(res, res.status, "bad_request", "malformed HTTP request", ""); break;
-  }
-  return httplib::Server::HandlerResponse::Handled;
+httplib::Server::HandlerWithResponse on_error(std::size_t max_body_bytes) {
+  return [max_body_bytes](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    switch (res.status) {
+      case 404: set_error(res, 404, "not_found", "no route for " + req.method + " " + req.path,
+                          req.path); break;
+      case 413: set_error(res, 413, "payload_too_large",
+                          "request body exceeds " + std::to_string(max_body_bytes) + " bytes",
+                          ""); break;
+      default: set_error(res, res.status, "bad_request", "malformed HTTP request", ""); break;
+    }
+    return httplib::Server::HandlerResponse::Handled;
+  };
 }
 
 }  // namespace
 
-void HttpApi::install(httplib::Server& server) {
+void HttpApi::install(httplib::Server& server, std::size_t max_body_bytes) {
   const http::Services services{store_, jobs_, solver_, metrics_, sessions_, seed_};
   for (const Route& route : routes()) {
     Handler labelled = [label = &route.path_template, h = handler_for(route.id, services)](
@@ -93,13 +96,15 @@ void HttpApi::install(httplib::Server& server) {
     if (route.method == "DELETE") server.Delete(route.pattern, labelled);
   }
 
-  server.set_payload_max_length(kMaxBodyBytes);
+  server.set_payload_max_length(max_body_bytes);
   server.set_exception_handler(on_exception);
-  server.set_error_handler(httplib::Server::HandlerWithResponse(on_error));
-  server.set_logger([this](const httplib::Request&, const httplib::Response& res) {
+  server.set_error_handler(on_error(max_body_bytes));
+  server.set_logger([this](const httplib::Request& req, const httplib::Response& res) {
     static const std::string unmatched = "unmatched";
     metrics_.count_request(current_route ? *current_route : unmatched, res.status);
     current_route = nullptr;
+    log_access({res.get_header_value("X-Request-Id"), req.remote_addr, req.method, req.path,
+                res.status, res.body.size(), ms_since_request_start()});
   });
 }
 

@@ -1,7 +1,9 @@
 // swingfree-server: parses the configuration, opens the database, recovers interrupted jobs,
 // starts the workers and serves HTTP until SIGINT or SIGTERM.
 #include <httplib.h>
+#include <sys/resource.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +12,9 @@
 #include <memory>
 #include <thread>
 
+#include "access_log.hpp"
+#include "guarded_server.hpp"
+#include "swingfree/server/access_policy.hpp"
 #include "swingfree/server/diagnosis_jobs.hpp"
 #include "swingfree/server/http_api.hpp"
 #include "swingfree/server/server_config.hpp"
@@ -19,9 +24,47 @@
 
 namespace {
 
-// HTTP connections served at once: keep-alive clients each hold a thread (a trainee's live
-// session keeps one open), and `?wait=` blocks one.
-constexpr std::size_t kHttpThreads = 96;
+// File descriptors kept for the database, the listener and the log beyond the connections.
+constexpr std::size_t kSpareFiles = 64;
+// Connections the kernel queues while the listener catches up with a burst.
+constexpr int kListenBacklog = 1024;
+
+// Raises the open-file limit as far as allowed; returns how many connections it leaves room for.
+std::size_t connections_within_file_limit(std::size_t wanted, std::size_t threads) {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0) return wanted;
+  limit.rlim_cur = limit.rlim_max;
+  setrlimit(RLIMIT_NOFILE, &limit);
+  getrlimit(RLIMIT_NOFILE, &limit);
+  const std::size_t reserved = kSpareFiles + 2 * threads;  // a database handle per thread
+  const std::size_t room = limit.rlim_cur > reserved ? limit.rlim_cur - reserved : 1;
+  if (wanted <= room) return wanted;
+  std::fprintf(stderr,
+               "swingfree-server: --max-connections %zu lowered to %zu by the open-file limit "
+               "(ulimit -n %llu)\n",
+               wanted, room, static_cast<unsigned long long>(limit.rlim_cur));
+  return room;
+}
+
+swingfree::server::ConnectionLimits connection_limits(const swingfree::server::ServerConfig& c) {
+  using std::chrono::milliseconds;
+  const auto ms = [](double s) { return milliseconds(static_cast<long long>(s * 1000)); };
+  swingfree::server::ConnectionLimits limits;
+  limits.http_threads = c.http_threads;
+  // By default large bodies leave one core to everything else.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  limits.bulk_threads = c.bulk_threads ? c.bulk_threads : std::max(1u, cores - 1);
+  limits.max_connections =
+      connections_within_file_limit(c.max_connections, c.http_threads + limits.bulk_threads);
+  limits.header_timeout = ms(c.header_timeout_s);
+  limits.body_timeout = ms(c.body_timeout_s);
+  limits.keep_alive_timeout = ms(c.keep_alive_timeout_s);
+  limits.keep_alive_max_requests = c.keep_alive_max_requests;
+  limits.write_timeout = ms(c.write_timeout_s);
+  limits.framing = {c.max_url_bytes, c.max_header_bytes, c.max_body_bytes};
+  limits.max_buffered_body_bytes = c.max_buffered_bytes;
+  return limits;
+}
 
 int run(const swingfree::server::ServerConfig& config) {
   namespace fs = std::filesystem;
@@ -32,7 +75,9 @@ int run(const swingfree::server::ServerConfig& config) {
 
   const fs::path db_dir = fs::path(config.db_path).parent_path();
   if (!db_dir.empty() && config.db_path != ":memory:") fs::create_directories(db_dir);
-  swingfree::storage::ConnectionPool pool(config.db_path, kHttpThreads + workers);
+  const swingfree::server::ConnectionLimits limits = connection_limits(config);
+  const std::size_t http_threads = limits.http_threads + limits.bulk_threads;
+  swingfree::storage::ConnectionPool pool(config.db_path, http_threads + workers);
   swingfree::storage::ManeuverStore store(pool);
   // The seed is opened read-only and checked (schema version) here, so a bad file fails start-up.
   std::unique_ptr<swingfree::storage::ConnectionPool> seed_pool;
@@ -40,7 +85,7 @@ int run(const swingfree::server::ServerConfig& config) {
   if (!config.seed_db_path.empty()) {
     try {
       seed_pool = std::make_unique<swingfree::storage::ConnectionPool>(
-          config.seed_db_path, kHttpThreads, swingfree::storage::OpenMode::read_only);
+          config.seed_db_path, http_threads, swingfree::storage::OpenMode::read_only);
     } catch (const swingfree::storage::StorageError& e) {
       throw swingfree::server::ConfigError(std::string("--seed-db: ") + e.what());
     }
@@ -50,14 +95,17 @@ int run(const swingfree::server::ServerConfig& config) {
   swingfree::server::JobService jobs(store, solver, metrics,
                                      {workers, config.queue_limit, config.job_timeout_s});
 
-  httplib::Server http;
-  http.new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
-  http.set_keep_alive_max_count(10000);
-  // Without TCP_NODELAY, Nagle's algorithm and delayed ACKs add ~40 ms to small responses.
-  http.set_tcp_nodelay(true);
+  swingfree::server::AccessPolicy access;
+  if (!config.token_file.empty()) access.tokens = swingfree::server::load_tokens(config.token_file);
+  access.protect_reads = config.protect_reads;
+  access.cors_origins = config.cors_origins;
+  swingfree::server::enable_access_log(config.access_log);
+
+  swingfree::server::GuardedServer http(limits);
   swingfree::server::SessionStore sessions({config.max_sessions, config.session_idle_timeout_s});
   swingfree::server::HttpApi api(store, jobs, solver, metrics, sessions, seed.get());
-  api.install(http);
+  api.install(http, config.max_body_bytes);
+  swingfree::server::install_access_control(http, access);
   const std::string web_root = swingfree::server::resolve_web_root(config.web_root);
   if (!web_root.empty()) {
     http.set_mount_point("/", web_root);
@@ -74,6 +122,7 @@ int run(const swingfree::server::ServerConfig& config) {
                  config.port);
     return 1;
   }
+  http.widen_backlog(kListenBacklog);
   jobs.start();
 
   // SIGINT/SIGTERM are blocked in every thread (main blocked them before any thread existed);
@@ -95,6 +144,7 @@ int run(const swingfree::server::ServerConfig& config) {
               web_root.empty() ? "none" : web_root.c_str());
   std::fflush(stdout);
   const bool ok = http.listen_after_bind();
+  http.shut_down();
   jobs.stop();
   return ok ? 0 : 1;
 }

@@ -9,6 +9,7 @@ add_executable(server_tests
   openapi_routes_test.cpp
   simulation_solver_test.cpp
   job_service_test.cpp
+  session_store_test.cpp
 )
 target_link_libraries(server_tests PRIVATE swingfree::server GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
@@ -54,4 +55,12 @@ foreach(scenario two_replicas bad_seed)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/seed_test.sh ${scenario}
             $<TARGET_FILE:swingfree-server> $<TARGET_FILE:swingfree>)
   set_tests_properties(integration.seed_${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
+endforeach()
+
+# Access control, request ids, the access log and the connection front's limits.
+foreach(scenario tokens cors request_id_and_access_log limits)
+  add_test(NAME integration.access_${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/access_scenarios.sh ${scenario}
+            $<TARGET_FILE:swingfree-server>)
+  set_tests_properties(integration.access_${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
 endforeach()

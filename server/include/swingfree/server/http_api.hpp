@@ -18,7 +18,8 @@ class Server;
 
 namespace swingfree::server {
 
-// Largest request body accepted (a diagnosis carries its run logs); larger ones get 413.
+// Largest request body accepted by default (a diagnosis carries its run logs); larger ones get
+// 413. --max-body-bytes sets it.
 inline constexpr std::size_t kMaxBodyBytes = 4 << 20;
 // Longest `?wait=` a client may ask a POST /v1/maneuvers to block, s.
 inline constexpr double kMaxWait_s = 60.0;
@@ -31,8 +32,9 @@ class HttpApi {
       : store_(store), jobs_(jobs), solver_(solver), metrics_(metrics), sessions_(sessions),
         seed_(seed) {}
 
-  // Registers the routes, error and exception handlers, logger and body limit on server.
-  void install(httplib::Server& server);
+  // Registers the routes, error and exception handlers, the metrics and access-log logger and
+  // the body limit on server.
+  void install(httplib::Server& server, std::size_t max_body_bytes = kMaxBodyBytes);
 
  private:
   storage::ManeuverStore& store_;

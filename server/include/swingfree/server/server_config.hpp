@@ -24,6 +24,26 @@ struct ServerConfig {
   double session_idle_timeout_s{600.0};   // --session-idle-timeout, SWINGFREE_SESSION_IDLE_TIMEOUT
   std::string web_root;                   // --web-root, SWINGFREE_WEB_ROOT; empty: the built-in one
   std::string seed_db_path;               // --seed-db, SWINGFREE_SEED_DB; empty = none
+
+  // HTTP connections and requests (server/src/guarded_server.hpp says how each bound acts).
+  std::size_t http_threads{64};           // --http-threads: requests handled at once
+  std::size_t bulk_threads{0};            // --bulk-threads: of those with large bodies; 0 = cores - 1
+  std::size_t max_connections{4096};      // --max-connections: open at once
+  double header_timeout_s{10.0};          // --header-timeout: first byte to end of headers
+  double body_timeout_s{30.0};            // --body-timeout: end of headers to end of body
+  double write_timeout_s{10.0};           // --write-timeout: a stalled answer ends the connection
+  double keep_alive_timeout_s{5.0};       // --keep-alive-timeout: idle time between requests
+  std::size_t keep_alive_max_requests{1000};  // --keep-alive-max: requests per connection
+  std::size_t max_url_bytes{8192};        // --max-url-bytes: the request line
+  std::size_t max_header_bytes{16384};    // --max-header-bytes: request line and headers
+  std::size_t max_body_bytes{4 << 20};    // --max-body-bytes
+  std::size_t max_buffered_bytes{64 << 20};  // --max-buffered-bytes: bodies held at once
+
+  // Access control and logging.
+  std::string token_file;                 // --token-file; empty = no tokens needed
+  bool protect_reads{false};              // --protect-reads: GETs need a token too
+  std::vector<std::string> cors_origins;  // --cors-origin, repeatable
+  bool access_log{true};                  // --access-log on|off: JSON lines on stderr
 };
 
 // A bad option or environment value; the message names it and says why.
