@@ -57,6 +57,9 @@ void on_exception(const httplib::Request&, httplib::Response& res, std::exceptio
   } catch (const QueueFull& e) {
     res.set_header("Retry-After", std::to_string(e.retry_after_s()));
     set_error(res, 503, "queue_full", e.what(), "");
+  } catch (const storage::StorageFull& e) {
+    // Nothing was written; the same request works once the database has room again.
+    set_error(res, 507, "storage_full", e.what(), "");
   } catch (const std::exception& e) {
     set_error(res, 500, "internal", e.what(), "");
   } catch (...) {

@@ -151,10 +151,17 @@ void JobService::worker_loop() {
     try {
       run_job(id, *active);
     } catch (const std::exception& e) {
-      // Storage failed under the job (disk full, I/O error): the job stays as storage last
-      // recorded it and is retried at the next start. The worker itself carries on.
+      // Storage failed under the job (disk full, I/O error). The job fails with the reason when
+      // storage still takes that small update; else it stays as storage last recorded it and is
+      // retried at the next start. The worker itself carries on.
       std::fprintf(stderr, "swingfree-server: job %lld: %s\n", static_cast<long long>(id),
                    e.what());
+      try {
+        store_.finish_job(id, JobState::failed,
+                          std::string("storage failed: ") + e.what(), unix_now_ms());
+        metrics_.observe_job(0, JobState::failed);
+      } catch (const std::exception&) {
+      }
     }
     std::lock_guard lock(mutex_);
     --running_;

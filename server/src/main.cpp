@@ -77,8 +77,16 @@ int run(const swingfree::server::ServerConfig& config) {
   if (!db_dir.empty() && config.db_path != ":memory:") fs::create_directories(db_dir);
   const swingfree::server::ConnectionLimits limits = connection_limits(config);
   const std::size_t http_threads = limits.http_threads + limits.bulk_threads;
-  swingfree::storage::ConnectionPool pool(config.db_path, http_threads + workers);
-  swingfree::storage::ManeuverStore store(pool);
+  // A file that is not a swingfree database, or a corrupt one, is refused here (exit 2).
+  std::unique_ptr<swingfree::storage::ConnectionPool> pool;
+  try {
+    pool = std::make_unique<swingfree::storage::ConnectionPool>(
+        config.db_path, http_threads + workers, swingfree::storage::OpenMode::read_write,
+        static_cast<std::int64_t>(config.db_max_bytes));
+  } catch (const swingfree::storage::StorageError& e) {
+    throw swingfree::server::ConfigError(std::string("--db: ") + e.what());
+  }
+  swingfree::storage::ManeuverStore store(*pool);
   // The seed is opened read-only and checked (schema version) here, so a bad file fails start-up.
   std::unique_ptr<swingfree::storage::ConnectionPool> seed_pool;
   std::unique_ptr<swingfree::storage::ManeuverStore> seed;

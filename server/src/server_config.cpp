@@ -122,6 +122,8 @@ std::vector<OptionSpec> option_specs(const std::vector<std::string>& solver_name
        }},
       {"--seed-db", "SWINGFREE_SEED_DB",
        [](ServerConfig& c, const std::string& v, const std::string&) { c.seed_db_path = v; }},
+      {"--db-max-bytes", "SWINGFREE_DB_MAX_BYTES",
+       count_into(&ServerConfig::db_max_bytes, 0, 1LL << 50)},
       {"--http-threads", "SWINGFREE_HTTP_THREADS", count_into(&ServerConfig::http_threads, 1, 1024)},
       {"--bulk-threads", "SWINGFREE_BULK_THREADS", count_into(&ServerConfig::bulk_threads, 1, 1024)},
       {"--max-connections", "SWINGFREE_MAX_CONNECTIONS",
@@ -229,6 +231,9 @@ std::string server_usage(const std::vector<std::string>& solver_names) {
          "  --seed-db PATH     read-only maneuver database (e.g. a merged precompute) consulted\n"
          "                     after --db and before queuing a job; never written, so replicas\n"
          "                     may share it [SWINGFREE_SEED_DB]\n"
+         "  --db-max-bytes N   largest size of the --db file; a job whose result does not fit\n"
+         "                     fails, submissions get 507 until there is room; 0 = no cap\n"
+         "                     (default) [SWINGFREE_DB_MAX_BYTES]\n"
          "\n"
          "HTTP connections and requests (a bound crossed is refused with a JSON error):\n"
          "  --http-threads N   requests handled at once, default 64 [SWINGFREE_HTTP_THREADS]\n"
@@ -271,6 +276,7 @@ std::string server_usage(const std::vector<std::string>& solver_names) {
          "  --access-log on|off\n"
          "                     one JSON line per request on stderr, default on\n"
          "                     [SWINGFREE_ACCESS_LOG]\n"
+         "\n"
          "\n"
          "  --help             this text\n"
          "\n"

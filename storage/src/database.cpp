@@ -2,12 +2,20 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+
 namespace swingfree::storage {
 
 namespace {
 
+// The error of SQLite result code rc: StorageFull for a full database, else StorageError.
+[[noreturn]] void throw_error(int rc, const std::string& message) {
+  if ((rc & 0xff) == SQLITE_FULL) throw StorageFull(message);
+  throw StorageError(message);
+}
+
 [[noreturn]] void fail(sqlite3* db, std::string_view what) {
-  throw StorageError("sqlite: " + std::string(what) + ": " + sqlite3_errmsg(db));
+  throw_error(sqlite3_errcode(db), "sqlite: " + std::string(what) + ": " + sqlite3_errmsg(db));
 }
 
 }  // namespace
@@ -101,11 +109,20 @@ Database::~Database() {
 
 void Database::execute(const std::string& sql) {
   char* message = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message);
+  if (rc != SQLITE_OK) {
     const std::string text = message ? message : "unknown error";
     sqlite3_free(message);
-    throw StorageError("sqlite: " + sql + ": " + text);
+    throw_error(rc, "sqlite: " + sql + ": " + text);
   }
+}
+
+void Database::limit_size(std::int64_t max_bytes) {
+  Query page = query("PRAGMA page_size");
+  page.step();
+  const std::int64_t pages = std::max<std::int64_t>(1, max_bytes / page.int64(0));
+  // PRAGMA takes no bound parameters; the value is an integer, so formatting it is safe.
+  execute("PRAGMA max_page_count=" + std::to_string(pages));
 }
 
 Query Database::query(const std::string& sql) {

@@ -56,6 +56,29 @@ void migrate(Database& db) {
   }
 }
 
+void check_database_file(Database& db, const std::string& path) {
+  std::string problems;
+  try {
+    Query check = db.query("PRAGMA quick_check(10)");
+    while (check.step()) {
+      if (check.text(0) != "ok") problems += (problems.empty() ? "" : "; ") + check.text(0);
+    }
+  } catch (const StorageError& e) {
+    throw StorageError(path + " is not a readable SQLite database (" + e.what() + ")");
+  }
+  if (!problems.empty()) throw StorageError(path + " is corrupt: " + problems);
+  if (db.user_version() != 0) return;
+  std::string tables;
+  Query q = db.query(
+      "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
+      "ORDER BY name");
+  while (q.step()) tables += (tables.empty() ? "" : ", ") + q.text(0);
+  if (!tables.empty()) {
+    throw StorageError(path + " is not a swingfree database: it has tables (" + tables +
+                       ") but no swingfree schema version");
+  }
+}
+
 void require_current_schema(Database& db, const std::string& path) {
   const int version = db.user_version();
   if (version != current_schema_version()) {

@@ -64,3 +64,11 @@ foreach(scenario tokens cors request_id_and_access_log limits)
             $<TARGET_FILE:swingfree-server>)
   set_tests_properties(integration.access_${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
 endforeach()
+
+# Storage faults: a full database, files that are no swingfree database.
+foreach(scenario disk_full bad_database_files)
+  add_test(NAME integration.storage_${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/storage_scenarios.sh ${scenario}
+            $<TARGET_FILE:swingfree-server>)
+  set_tests_properties(integration.storage_${scenario} PROPERTIES TIMEOUT 120 LABELS integration)
+endforeach()

@@ -294,7 +294,12 @@ scenario_simulate() {
 }
 
 scenario_command_line() {
-  "$SERVER_BIN" --help | grep -q '^usage: swingfree-server' || fail "--help"
+  # Into a file: grep -q would stop reading at the first line and the rest of the text would
+  # meet a closed pipe.
+  "$SERVER_BIN" --help > "$WORK/help" || fail "--help exited with $?"
+  grep -q '^usage: swingfree-server' "$WORK/help" || fail "--help: $(head -3 "$WORK/help")"
+  grep -q -- '--max-connections N' "$WORK/help" || fail "--help lacks the connection limits"
+  grep -q -- '--token-file PATH' "$WORK/help" || fail "--help lacks --token-file"
   local out
   set +e
   out=$("$SERVER_BIN" --port abc 2>&1); local rc=$?

@@ -58,9 +58,10 @@ class Client(threading.Thread):
         while time.monotonic() < self.deadline:
             self.call("hit", "POST", "/v1/maneuvers", hit)
             self.misses += 1
-            # A distinct end slew per client and miss: a new key, a new job.
-            status, body = self.call("miss", "POST", "/v1/maneuvers",
-                                     maneuver(round(-170 + self.index * 0.5 + self.misses * 0.01, 2)))
+            # A distinct end slew per client and miss (0.01 deg apart, 1,000 per client): a new
+            # key, a new job.
+            end_slew = round(-170 + (self.index * 1000 + self.misses % 1000) * 0.01, 2)
+            status, body = self.call("miss", "POST", "/v1/maneuvers", maneuver(end_slew))
             if status == 202:
                 self.stats.acknowledge(body["id"])
             self.call("simulate", "POST", "/v1/simulate", SIMULATE)

@@ -16,6 +16,52 @@ TEST(Database, FileDatabaseUsesWriteAheadLog) {
   EXPECT_EQ(q.text(0), "wal");
 }
 
+TEST(Database, AFullDatabaseRefusesTheWriteAndKeepsWhatWasCommitted) {
+  TempDbPath path;
+  Database db(path.str());
+  db.execute("CREATE TABLE t (x TEXT)");
+  db.limit_size(64 << 10);
+  const std::string row(4000, 'x');
+  int committed = 0;
+  bool full = false;
+  while (!full && committed < 1000) {
+    try {
+      Transaction tx(db);
+      db.query("INSERT INTO t VALUES (?1)").bind(1, row).run();
+      tx.commit();
+      ++committed;
+    } catch (const StorageFull& e) {
+      full = true;
+      EXPECT_NE(std::string(e.what()).find("full"), std::string::npos) << e.what();
+    }
+  }
+  ASSERT_TRUE(full) << committed << " rows of 4000 bytes fitted in 64 KiB";
+  EXPECT_TRUE(db.integrity_problems().empty());
+  Query count = db.query("SELECT count(*) FROM t");
+  ASSERT_TRUE(count.step());
+  EXPECT_EQ(count.int64(0), committed);
+  // Room returns: a deleted row's pages take the next one.
+  db.execute("DELETE FROM t WHERE rowid = 1");
+  db.query("INSERT INTO t VALUES (?1)").bind(1, row).run();
+}
+
+TEST(Database, AnotherProgramsDatabaseIsRefusedUntouched) {
+  TempDbPath path;
+  {
+    Database other(path.str());
+    other.execute("CREATE TABLE invoices (id INTEGER PRIMARY KEY); INSERT INTO invoices VALUES (1);");
+  }
+  Database db(path.str());
+  try {
+    check_database_file(db, path.str());
+    FAIL() << "another program's database was accepted";
+  } catch (const StorageError& e) {
+    EXPECT_EQ(std::string(e.what()), path.str() + " is not a swingfree database: it has tables "
+                                                  "(invoices) but no swingfree schema version");
+  }
+  EXPECT_EQ(db.user_version(), 0);
+}
+
 TEST(Database, TransactionRollsBackUnlessCommitted) {
   Database db(":memory:");
   db.execute("CREATE TABLE t (x INTEGER)");

@@ -24,6 +24,7 @@ struct ServerConfig {
   double session_idle_timeout_s{600.0};   // --session-idle-timeout, SWINGFREE_SESSION_IDLE_TIMEOUT
   std::string web_root;                   // --web-root, SWINGFREE_WEB_ROOT; empty: the built-in one
   std::string seed_db_path;               // --seed-db, SWINGFREE_SEED_DB; empty = none
+  std::size_t db_max_bytes{0};            // --db-max-bytes, SWINGFREE_DB_MAX_BYTES; 0 = no cap
 
   // HTTP connections and requests (server/src/guarded_server.hpp says how each bound acts).
   std::size_t http_threads{64};           // --http-threads: requests handled at once

@@ -5,6 +5,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -16,11 +17,13 @@ namespace swingfree::storage {
 
 class ConnectionPool {
  public:
-  // Opens the first connection and migrates the schema (so a bad file fails here, at start-up).
-  // ":memory:" is one private database, so it gets exactly one connection. A read_only pool
-  // never migrates: the file must already be at the current schema version.
+  // Opens the first connection, checks the file (check_database_file) and migrates the schema,
+  // so a bad file fails here, at start-up. ":memory:" is one private database, so it gets
+  // exactly one connection. A read_only pool never migrates: the file must already be at the
+  // current schema version. max_bytes > 0 caps the file's size on every connection
+  // (Database::limit_size).
   ConnectionPool(std::string path, std::size_t max_connections,
-                 OpenMode mode = OpenMode::read_write);
+                 OpenMode mode = OpenMode::read_write, std::int64_t max_bytes = 0);
   ConnectionPool(const ConnectionPool&) = delete;
   ConnectionPool& operator=(const ConnectionPool&) = delete;
 
@@ -47,10 +50,12 @@ class ConnectionPool {
 
  private:
   void release(std::unique_ptr<Database> db);
+  std::unique_ptr<Database> open_connection() const;
 
   std::string path_;
   std::size_t max_connections_;
   OpenMode mode_;
+  std::int64_t max_bytes_;
   std::mutex mutex_;
   std::condition_variable returned_;
   std::vector<std::unique_ptr<Database>> idle_;

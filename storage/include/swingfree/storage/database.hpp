@@ -22,6 +22,13 @@ class StorageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The database reached its size limit or its disk is full (SQLITE_FULL). The statement's
+// transaction was rolled back, so the file is intact; the same write works once there is room.
+class StorageFull : public StorageError {
+ public:
+  using StorageError::StorageError;
+};
+
 // One execution of a cached prepared statement. Binding indices are 1-based (SQLite's), column
 // indices 0-based. The destructor resets the statement so the cache can hand it out again.
 class Query {
@@ -76,6 +83,9 @@ class Database {
 
   // Runs one or more statements that return no rows.
   void execute(const std::string& sql);
+  // Caps the file at max_bytes (SQLite's max_page_count, this connection only); past it a write
+  // throws StorageFull.
+  void limit_size(std::int64_t max_bytes);
   // The statement, prepared once per connection and reused.
   Query query(const std::string& sql);
   // Rows changed by the last INSERT, UPDATE or DELETE on this connection.

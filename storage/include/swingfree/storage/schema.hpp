@@ -29,4 +29,9 @@ void migrate(Database& db);
 // migrated, so an older or newer layout is refused rather than misread.
 void require_current_schema(Database& db, const std::string& path);
 
+// Refuses, before anything is written, a file that is no swingfree database: one SQLite cannot
+// read, one that fails SQLite's quick check (corrupt), and an SQLite database of another program
+// (tables but no swingfree schema version). The message names path and the reason.
+void check_database_file(Database& db, const std::string& path);
+
 }  // namespace swingfree::storage
