@@ -368,7 +368,9 @@ void GuardedServer::serve(Connection conn) {
   const std::size_t request_bytes = conn.framing.header_bytes + conn.framing.body_bytes;
   std::string next_request = conn.buffer.substr(request_bytes);
   conn.buffer.resize(request_bytes);
-  BufferedSocketStream stream(conn.fd, std::move(conn.buffer), limits_.body_timeout,
+  // The whole request is in the buffer: a read past it (a length httplib reads differently)
+  // fails at once instead of holding the worker.
+  BufferedSocketStream stream(conn.fd, std::move(conn.buffer), std::chrono::milliseconds(0),
                               limits_.write_timeout);
   const bool last = stopping_ || conn.served + 1 >= limits_.keep_alive_max_requests;
   bool closed = false;

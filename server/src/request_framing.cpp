@@ -39,7 +39,8 @@ std::string_view trim(std::string_view s) {
 bool split_header(std::string_view line, std::string_view& name, std::string_view& value) {
   const std::size_t colon = line.find(':');
   if (colon == std::string_view::npos) return false;
-  name = line.substr(0, colon);
+  // Blanks before the colon are trimmed too: a length must not hide from the framing.
+  name = trim(line.substr(0, colon));
   value = trim(line.substr(colon + 1));
   return true;
 }

@@ -122,7 +122,8 @@ def slow_headers(binary):
 
 
 def oversized(binary):
-    """Request lines, headers and declared bodies over the limits, 100 of each at once."""
+    """Request lines, headers and declared bodies over the limits, 100 of each from 50 clients
+    at once."""
     server = Server(binary)
     cases = [
         (b"GET /" + b"a" * 9000 + b" HTTP/1.1\r\nHost: x\r\n\r\n", 414, "uri_too_long"),
@@ -135,16 +136,22 @@ def oversized(binary):
     ]
     results = {}
     lock = threading.Lock()
+    work = [(data, i) for i, (data, _, _) in enumerate(cases) for _ in range(100)]
 
-    def client(data, key):
-        answer = raw_request(server.port, data)
-        with lock:
-            results.setdefault(key, []).append(answer)
+    def client():
+        # 50 clients at a time take the 400 requests between them.
+        while True:
+            with lock:
+                if not work:
+                    return
+                data, key = work.pop()
+            answer = raw_request(server.port, data)
+            with lock:
+                results.setdefault(key, []).append(answer)
 
     try:
         with RssSampler(server) as rss, HealthProbe(server.port) as probe:
-            threads = [threading.Thread(target=client, args=(data, i))
-                       for i, (data, _, _) in enumerate(cases) for _ in range(100)]
+            threads = [threading.Thread(target=client) for _ in range(50)]
             for t in threads:
                 t.start()
             for t in threads:
