@@ -11,7 +11,21 @@ endif()
 option(SWINGFREE_BUILD_TESTS "Build the GoogleTest suites and integration tests" ON)
 option(SWINGFREE_BUILD_BENCHMARKS "Build the Google Benchmark target `bench`" ON)
 
+option(SWINGFREE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+set(SWINGFREE_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined or thread (scripts/test_sanitizers.sh)")
+
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SWINGFREE_SANITIZE)
+  # A report stops the process, so a test that triggers one fails.
+  add_compile_options(-fsanitize=${SWINGFREE_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SWINGFREE_SANITIZE})
+endif()
+if(SWINGFREE_BUILD_FUZZERS)
+  # Coverage for libFuzzer in every library; only the fuzz targets link its main().
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -29,6 +43,10 @@ if(SWINGFREE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(SWINGFREE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SWINGFREE_BUILD_BENCHMARKS)

@@ -10,9 +10,10 @@ build_packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev 
 # Tests: GoogleTest and Benchmark, the tools the shell tests drive the binaries with, a private
 # Slurm (slurm-wlm, munge) for the job-array test and a YAML parser for the manifest checks.
 # nodejs/npm run the web frontend's browser tests (playwright-core from the committed lockfile),
-# which drive Debian's headless chromium.
+# which drive Debian's headless chromium. clang and its sanitizer and libFuzzer runtimes
+# (libclang-rt-14-dev) build the sanitizer and fuzz stages; python3 runs the load tests.
 test_packages=(libgtest-dev libbenchmark-dev sqlite3 curl jq slurm-wlm munge python3-yaml
-               nodejs npm chromium)
+               nodejs npm chromium clang libclang-rt-14-dev python3)
 packages=("${build_packages[@]}")
 case "${1:-}" in
   --build-only) ;;
