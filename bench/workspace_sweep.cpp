@@ -44,11 +44,7 @@ struct Outcome {
 // period at the longest cable: a bound a little above the speed-limited optimum, which takes
 // (D + T) / 2 for D <= T and at most D + T / 3.
 double second_yardstick_s(const ManeuverRequest& r) {
-  double travel = 0.0;
-  for (Axis a : {Axis::slew, Axis::luff, Axis::hoist}) {
-    const double d = requested_distance(r, a);
-    if (d != 0.0) travel = std::max(travel, std::abs(d) / yardstick_speed(r, a, d));
-  }
+  const double travel = yardstick_travel_s(r);
   const double period = longest_period_s(r);
   return std::max(travel + 0.4 * period, 0.5 * travel + 0.6 * period);
 }

@@ -131,9 +131,7 @@ class FamilySolve {
     double best_ratio = kInfeasible;
     // Slower coasts are tried while the plans stay within the request's own time horizon (the
     // one without max_duration, so that the bound cannot change the search).
-    ManeuverRequest unbounded = r_;
-    unbounded.max_duration_s.reset();
-    const double horizon_s = time_horizon_s(unbounded);
+    const double horizon_s = own_time_horizon_s(r_);
     int stalled = 0;  // slower coasts in a row that brought no progress
     for (double fraction : kSpeedFractions) {
       std::vector<double> x = family_.seed(fraction);

@@ -147,14 +147,25 @@ double yardstick_speed(const ManeuverRequest& r, Axis a, double distance) {
   return fraction * saturated_speed(r.model, a, distance);
 }
 
-double duration_yardstick_s(const ManeuverRequest& r) {
+double yardstick_travel_s(const ManeuverRequest& r) {
   double travel = 0.0;
   for (Axis a : kAxes) {
     const double d = requested_distance(r, a);
     if (d != 0.0) travel = std::max(travel, std::abs(d) / yardstick_speed(r, a, d));
   }
+  return travel;
+}
+
+double duration_yardstick_s(const ManeuverRequest& r) {
+  const double travel = yardstick_travel_s(r);
   const double period = longest_period_s(r);
   return std::max(travel + 0.75 * period, 1.25 * period);
+}
+
+double own_time_horizon_s(const ManeuverRequest& r) {
+  ManeuverRequest unbounded = r;
+  unbounded.max_duration_s.reset();
+  return time_horizon_s(unbounded);
 }
 
 double time_horizon_s(const ManeuverRequest& r) {

@@ -89,10 +89,7 @@ RateProfile on_sample_grid(const std::vector<double>& t, const std::vector<doubl
 }  // namespace
 
 PulseFamily::PulseFamily(const ManeuverRequest& r)
-    : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)) {
-  ManeuverRequest unbounded = r;
-  unbounded.max_duration_s.reset();
-  horizon_s_ = time_horizon_s(unbounded);
+    : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }

@@ -122,6 +122,9 @@ double speed_limit(const ManeuverRequest& r, Axis a, double distance);
 // Saturation::avoid, for ideal actuators too; joint units per s.
 double yardstick_speed(const ManeuverRequest& r, Axis a, double distance);
 
+// D of the yardsticks: the slowest moving axis' |distance| / yardstick_speed, s.
+double yardstick_travel_s(const ManeuverRequest& r);
+
 // The shortest duration any plan can have: max over moving axes of |distance| / speed_limit.
 double kinematic_lower_bound_s(const ManeuverRequest& r);
 
@@ -138,6 +141,9 @@ double duration_yardstick_s(const ManeuverRequest& r);
 // six longest periods (room for the servos' creep), at most kMaxTimeHorizon_s (and never below
 // the kinematic bound).
 double time_horizon_s(const ManeuverRequest& r);
+// The time horizon the request would have without max_duration: what searches that must not
+// depend on the bound (so that a larger bound never gives a longer plan) stay within.
+double own_time_horizon_s(const ManeuverRequest& r);
 
 // Every problem with a request; empty when it can be optimized.
 std::vector<RequestIssue> validate(const ManeuverRequest& r);
