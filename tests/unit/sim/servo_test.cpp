@@ -1,6 +1,7 @@
 // The joint servos of the seed paper (eqs 4-10, Table 2, motor side with gear ratio N): saturated
-// speeds, the slew dead-zone's positioning error, the linear-range response against the
-// closed-loop solution, and an equilibrium start that does not move.
+// speeds, the slew dead-zone's positioning error and rest band, the linear-range response
+// against the closed-loop solution, the quasi-static end error against the full servo, and an
+// equilibrium start that does not move.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -170,6 +171,68 @@ TEST(Servo, LinearRangeResponseMatchesClosedLoopPoles) {
                   axis_name(static_cast<Axis>(c.axis)), step.max_step_s, worst, moved);
       EXPECT_LT(worst, step.tolerance * moved);
     }
+  }
+}
+
+// The band the servo rests in is the dead band of the test above, from the servo's parameters.
+TEST(Servo, RestBandIsTheDeadBandOfThePositionError) {
+  const CraneModel model = paper_servo_model();
+  ServoRestBand band;
+  ASSERT_TRUE(servo_rest_band(model.actuators.of(Axis::slew), &band));
+  // Table 2 slew: (-Vdz - Vb)/KI and (Vdz - Vb)/KI, KI = 0.005 V per motor degree.
+  EXPECT_NEAR(rad_to_deg(band.lo_rad), -0.02 / 0.005, 1e-9);
+  EXPECT_NEAR(rad_to_deg(band.hi_rad), 0.68 / 0.005, 1e-9);
+  // The luff has no dead-zone: its band is the one rest error that holds its bias.
+  ASSERT_TRUE(servo_rest_band(model.actuators.of(Axis::luff), &band));
+  double rest = 0.0;
+  ASSERT_TRUE(servo_rest_position_error(model.actuators.of(Axis::luff), &rest));
+  EXPECT_DOUBLE_EQ(band.lo_rad, rest);
+  EXPECT_DOUBLE_EQ(band.hi_rad, rest);
+  ServoParams no_integral = model.actuators.of(Axis::slew);
+  no_integral.ki_V_per_rad = 0.0;
+  EXPECT_FALSE(servo_rest_band(no_integral, &band));
+}
+
+// The servo integrated alone against the full simulation: the error the simulated joint leaves
+// behind its command, e0 + N (commanded travel - joint travel), for moves of either sign on the
+// slew (dead-zone, slow integral path) and the luff (bias, faster path), at speeds up to 97 % of
+// the saturated one and with a command far beyond it. The two integrate the same equations with
+// different steps (0.5 ms against 2.5 ms with knots on step boundaries): they agree to 1e-4 of
+// the error.
+TEST(Servo, EndErrorOfTheServoAloneMatchesTheFullSimulation) {
+  const CraneModel model = paper_servo_model();
+  struct Case {
+    int axis;
+    double distance_deg;
+    double speed_fraction;
+  };
+  const Case cases[] = {{kSlew, 120.0, 0.97}, {kSlew, -150.0, 0.8}, {kSlew, 40.0, 0.5},
+                        {kSlew, 40.0, 3.0},   {kLuff, 50.0, 0.97},  {kLuff, -60.0, 0.9}};
+  for (const Case& c : cases) {
+    const ServoParams& p = model.actuators.servo[c.axis];
+    const double speed =
+        c.speed_fraction * std::abs(servo_saturated_joint_speed(p, c.distance_deg > 0.0));
+    const double ramp_s = 0.05;
+    // On the sample grid, so that the last sample is the command's end.
+    const double coast_end_s =
+        std::round(100.0 * std::abs(deg_to_rad(c.distance_deg)) / speed) / 100.0;
+    const double rate = std::copysign(speed, c.distance_deg);
+    JointCommands cmd;
+    cmd.axis[c.axis] = RateProfile({0.0, ramp_s, coast_end_s, coast_end_s + ramp_s},
+                                   {0.0, rate, rate, 0.0});
+    const double tf_s = coast_end_s + ramp_s;
+    const RunLog log = run(model, cmd, kStart, tf_s);
+    double start_error = 0.0;
+    ASSERT_TRUE(servo_rest_position_error(p, &start_error));
+    const double start_joint = c.axis == kSlew ? kStart.slew_rad : kStart.luff_rad;
+    const double simulated =
+        start_error + p.gear_ratio * (cmd.axis[c.axis].integral_to(tf_s) -
+                                      (log.samples.back().joint[c.axis] - start_joint));
+    const double estimated = servo_end_position_error_rad(p, cmd.axis[c.axis], start_error);
+    std::printf("%s %+.0f deg at %.0f %%: end error %.6f deg (servo alone %.6f), joint units\n",
+                axis_name(static_cast<Axis>(c.axis)), c.distance_deg, 100 * c.speed_fraction,
+                rad_to_deg(simulated) / p.gear_ratio, rad_to_deg(estimated) / p.gear_ratio);
+    EXPECT_NEAR(estimated, simulated, 1e-4 * std::abs(simulated - start_error));
   }
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "swingfree/sim/crane_model.hpp"
+#include "swingfree/sim/rate_profile.hpp"
 
 namespace swingfree {
 
@@ -38,6 +39,22 @@ inline double servo_motor_acceleration(const ServoParams& p, double motor_voltag
 // dead-zone wider than the bias this is zero. Returns false where no rest state exists (the bias
 // cannot be held within the saturation limits, or ki = 0 with a bias beyond the dead-zone).
 bool servo_rest_position_error(const ServoParams& p, double* error_rad);
+
+// The position errors at which the servo rests with zero command: |ki*e + Vb| <= Vdz, a band
+// Vdz wide each way (a point without dead-zone). False for ki = 0.
+struct ServoRestBand {
+  double lo_rad{0.0};
+  double hi_rad{0.0};
+};
+bool servo_rest_band(const ServoParams& p, ServoRestBand* band);
+
+// The position error the servo carries when a joint-rate command (joint rad/s) ends, from rest
+// with start_error_rad at t = 0: the servo of eqs 4-10 alone (the payload does not load it; the
+// drive chain's effects left out), integrated on its own. A slow integral path (the slew's
+// ki*Km/(1 + kp*Km) is 0.088 1/s) carries this error, beyond the rest band, long after the
+// command: the error a command's end must drain. Motor rad.
+double servo_end_position_error_rad(const ServoParams& p, const RateProfile& joint_rate_cmd,
+                                    double start_error_rad);
 
 // Steady joint speed with the amplifier saturated, Km*(Vmax + Vb - Vdz)/N (positive direction)
 // or Km*(Vmin + Vb + Vdz)/N (negative direction); in joint rad/s.
