@@ -1,6 +1,7 @@
 // `workspace_sweep`: min_time over a seeded random sample of the crane's workspace, with the
 // default options (the optimizer's own time horizon) in one basis, on the paper's servo model.
-// Prints per maneuver kind and overall: the share that meets the tolerances, the share within
+// Prints per maneuver kind, per saturation mode and overall: the share that meets the
+// tolerances, the shares that do within Y (duration_yardstick_s) and within
 // Y2 = max(D + 0.4 T, D/2 + 0.6 T), duration over the reference (reference_duration_s) and over
 // the yardstick Y (duration_yardstick_s) at p50 / p95 / max, CPU time per maneuver and
 // evaluations. The tables in docs/optimizer.md come from `scripts/sweep.sh`.
@@ -32,7 +33,9 @@ const char* kKindNames[kKinds] = {"three axes", "slew only", "luff only",
 
 struct Outcome {
   Kind kind;
+  Saturation saturation;
   bool feasible;
+  bool within_y;
   bool within_y2;
   double to_reference;  // duration / reference_duration_s
   double to_yardstick;  // duration / duration_yardstick_s
@@ -89,14 +92,16 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-void print_row(const char* name, const std::vector<Outcome>& all, int kind) {
+template <typename Selected>
+void print_row(const char* name, const std::vector<Outcome>& all, Selected selected) {
   std::vector<double> to_reference, to_yardstick, cpu;
-  int feasible = 0, within_y2 = 0, count = 0;
+  int feasible = 0, within_y = 0, within_y2 = 0, count = 0;
   long evaluations = 0;
   for (const Outcome& o : all) {
-    if (kind >= 0 && o.kind != kind) continue;
+    if (!selected(o)) continue;
     ++count;
     feasible += o.feasible ? 1 : 0;
+    within_y += o.feasible && o.within_y ? 1 : 0;
     within_y2 += o.feasible && o.within_y2 ? 1 : 0;
     to_reference.push_back(o.to_reference);
     to_yardstick.push_back(o.to_yardstick);
@@ -104,9 +109,10 @@ void print_row(const char* name, const std::vector<Outcome>& all, int kind) {
     evaluations += o.evaluations;
   }
   if (count == 0) return;
-  std::printf("| %s | %d | %.0f %% | %.0f %% | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | "
-              "%.2f | %.0f |\n",
-              name, count, 100.0 * feasible / count, 100.0 * within_y2 / count,
+  std::printf("| %s | %d | %.0f %% | %.0f %% | %.0f %% | %.3f | %.3f | %.3f | %.3f | %.3f | "
+              "%.2f | %.2f | %.2f | %.0f |\n",
+              name, count, 100.0 * feasible / count, 100.0 * within_y / count,
+              100.0 * within_y2 / count,
               percentile(to_reference, 0.5), percentile(to_reference, 0.95),
               percentile(to_reference, 1.0), percentile(to_yardstick, 0.5),
               percentile(to_yardstick, 0.95), percentile(cpu, 0.5), percentile(cpu, 0.95),
@@ -142,25 +148,34 @@ int main(int argc, char** argv) {
     const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double to_reference = res.duration_s / res.reference_duration_s;
     const double y2 = second_yardstick_s(r);
-    outcomes.push_back({kind, res.solver.feasible, res.duration_s <= y2, to_reference,
-                        res.duration_s / duration_yardstick_s(r), cpu_s, res.solver.evaluations});
+    const double y = duration_yardstick_s(r);
+    outcomes.push_back({kind, saturation, res.solver.feasible, res.duration_s <= y,
+                        res.duration_s <= y2, to_reference, res.duration_s / y, cpu_s,
+                        res.solver.evaluations});
     std::fprintf(stderr,
                  "%3d %-15s %-7s (%7.2f %5.2f %4.2f) -> (%7.2f %5.2f %4.2f): %6.3f s, reference "
-                 "%6.3f s (ratio %.3f), Y2 %6.3f s, %s, %d evaluations, %.3f s CPU\n",
+                 "%6.3f s (ratio %.3f), Y %6.3f s, Y2 %6.3f s, %s, %d evaluations, %.3f s CPU\n",
                  i, kKindNames[kind], saturation == Saturation::avoid ? "avoid" : "allowed",
                  rad_to_deg(r.start.slew_rad), rad_to_deg(r.start.luff_rad), r.start.cable_m,
                  rad_to_deg(r.end.slew_rad), rad_to_deg(r.end.luff_rad), r.end.cable_m,
-                 res.duration_s, res.reference_duration_s, to_reference, y2,
+                 res.duration_s, res.reference_duration_s, to_reference, y, y2,
                  res.solver.feasible ? "feasible"
                                      : ("infeasible: " + res.solver.violations.front()).c_str(),
                  res.solver.evaluations, cpu_s);
   }
   std::printf("workspace sweep: %d maneuvers, seed %u, %s, basis %s\n\n", count, seed,
               kSolverVersion, basis ? basis_name(*basis) : "default");
-  std::printf("| kind | n | feasible | feasible and <= Y2 | duration/reference p50 | p95 | max | "
-              "duration/Y p50 | p95 | CPU s p50 | p95 | max | evaluations (mean) |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (int k = 0; k < kKinds; ++k) print_row(kKindNames[k], outcomes, k);
-  print_row("**all**", outcomes, -1);
+  std::printf("| kind | n | feasible | feasible and <= Y | feasible and <= Y2 | "
+              "duration/reference p50 | p95 | max | duration/Y p50 | p95 | CPU s p50 | p95 | max "
+              "| evaluations (mean) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int k = 0; k < kKinds; ++k) {
+    print_row(kKindNames[k], outcomes, [k](const Outcome& o) { return o.kind == k; });
+  }
+  print_row("saturation allowed", outcomes,
+            [](const Outcome& o) { return o.saturation == Saturation::allowed; });
+  print_row("saturation avoid", outcomes,
+            [](const Outcome& o) { return o.saturation == Saturation::avoid; });
+  print_row("**all**", outcomes, [](const Outcome&) { return true; });
   return 0;
 }

@@ -9,6 +9,7 @@ swingfree_core_room(plan
     src/solve_family.cpp
     src/shaped_family.cpp
     src/pulse_family.cpp
+    src/drain_spike.cpp
     src/family_search.cpp
     src/two_row_lp.cpp
     src/reference_duration.cpp

@@ -91,11 +91,12 @@ case $scenario in
     ;;
 
   infeasible)
-    # A 180 deg slew: the slew servo cannot hold its joint within 0.1 deg in time (its integral
-    # path winds up beyond the dead-zone band). Exit code 3 names the missed tolerance and the
+    # A 180 deg slew within the servo's linear range: the slew servo cannot hold its joint
+    # within 0.1 deg in time (its integral path winds up beyond the dead-zone band, and only
+    # saturating drain spikes could drain it). Exit code 3 names the missed tolerance and the
     # result is still written, saying so.
-    echo '{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}}' \
-      >req.json
+    echo '{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1},
+           "options": {"saturation": "avoid"}}' >req.json
     rc=0
     "$swingfree" optimize --request req.json --out out.json 2>stderr.txt || rc=$?
     [[ $rc -eq 3 ]] || fail "exit code $rc for an infeasible plan (want 3); stderr: $(cat stderr.txt)"

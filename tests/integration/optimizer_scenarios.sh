@@ -153,8 +153,9 @@ scenario_diagnosis_job() {
 }
 
 # min_time with default options over HTTP: a short move is feasible and its job says so; a 180 deg
-# slew (whose servo cannot hold the joint in time) is answered like any result, cached, and its
-# job record says it missed the tolerances and which.
+# slew within the servo's linear range (whose servo cannot hold the joint in time without
+# saturating drain spikes) is answered like any result, cached, and its job record says it
+# missed the tolerances and which.
 scenario_min_time_feasibility() {
   start_server --workers 2
   expect_status "$(submit '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}}')" 202 "submit paper case"
@@ -168,7 +169,7 @@ scenario_min_time_feasibility() {
          .result.request.options.max_duration == null and .result.axes.slew.basis == "piecewise_linear" and .result.duration_s <= 3.8' \
     "$WORK/body" > /dev/null || fail "paper case result: $(jq -c '.result | {duration_s, duration_yardstick_s, solver}' "$WORK/body")"
 
-  local long='{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}}'
+  local long='{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}, "options": {"saturation": "avoid"}}'
   expect_status "$(submit "$long")" 202 "submit long slew"
   id=$(field .id)
   wait_job_state "$id" done 120

@@ -57,39 +57,11 @@ void append_pulse(const Pulse& p, double rate, double ramp_s, std::vector<double
   }
 }
 
-// The profile as its command samples every sample_s fly it (linear between samples): knots on
-// the sample grid wherever the slope changes, and the end at the profile's own. The trapezoids'
-// corners fall between samples, and a plan flown with exact corners would not be the one the
-// sampled command history delivers.
-RateProfile on_sample_grid(const std::vector<double>& t, const std::vector<double>& v,
-                           double sample_s) {
-  const RateProfile exact(t, v);
-  const double end_s = exact.end_time_s();
-  std::vector<double> gt, gv;
-  const auto keep = [&](double at, double rate) {
-    // Drop the middle of three collinear knots.
-    const std::size_t n = gt.size();
-    if (n >= 2) {
-      const double slope_before = (gv[n - 1] - gv[n - 2]) / (gt[n - 1] - gt[n - 2]);
-      const double slope_after = (rate - gv[n - 1]) / (at - gt[n - 1]);
-      if (std::abs(slope_after - slope_before) <= 1e-12 * (1.0 + std::abs(slope_before))) {
-        gt.back() = at;
-        gv.back() = rate;
-        return;
-      }
-    }
-    gt.push_back(at);
-    gv.push_back(rate);
-  };
-  for (int k = 0; k * sample_s < end_s; ++k) keep(k * sample_s, exact.rate_at(k * sample_s));
-  keep(end_s, 0.0);
-  return RateProfile(std::move(gt), std::move(gv));
-}
-
 }  // namespace
 
 PulseFamily::PulseFamily(const ManeuverRequest& r)
-    : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)) {
+    : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)),
+      drains_(r) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
@@ -100,29 +72,45 @@ std::vector<double> PulseFamily::seed(double fraction) const {
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
                         hoist.active ? fraction * hoist.speed_limit : 0.0};
   std::vector<double> x;
-  std::vector<int> layout;
+  std::vector<AxisLayout> layout;
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
     const Axis a = static_cast<Axis>(i);
-    const double commanded = std::abs(s.requested + dead_zone_shortfall(r_, a, s.requested));
-    const double travel_s = commanded / (fraction * s.speed_limit);
-    // The first ramp starts at t = 0: every pulse is delayed by half a ramp.
-    std::vector<Pulse> runs;
-    if (a == Axis::hoist) {
-      runs = {{0.0, travel_s}};
-    } else {
-      runs = runs_of(speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
+    const double rate = std::copysign(fraction * s.speed_limit, s.requested);
+    // The pulses' runs for a commanded distance; the first ramp starts at t = 0, so every pulse
+    // is delayed by half a ramp.
+    const auto runs_for = [&](double commanded) {
+      const double travel_s = std::abs(commanded) / (fraction * s.speed_limit);
+      std::vector<Pulse> runs;
+      if (a == Axis::hoist) {
+        runs = {{0.0, travel_s}};
+      } else {
+        runs = runs_of(speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
+      }
+      for (Pulse& p : runs) p.start_s += ramp_s_, p.end_s += ramp_s_;
+      return runs;
+    };
+    // Drain spikes: the pulses then command the distance the joint ends at.
+    const std::optional<DrainSeed> drain = drains_.seed(a, [&](double commanded) {
+      std::vector<double> t, v;
+      for (const Pulse& p : runs_for(commanded)) append_pulse(p, rate, ramp_s_, &t, &v);
+      return RateProfile(t, v);
+    });
+    const std::vector<Pulse> runs = runs_for(
+        drain ? drain->commanded : s.requested + dead_zone_shortfall(r_, a, s.requested));
+    for (const Pulse& p : runs) x.insert(x.end(), {p.start_s, p.end_s});
+    if (drain) {
+      x.insert(x.end(), {drain->first_area / s.speed_limit, drain->end_area / s.speed_limit});
     }
-    for (const Pulse& p : runs) x.insert(x.end(), {p.start_s + ramp_s_, p.end_s + ramp_s_});
-    layout.push_back(static_cast<int>(runs.size()));
+    layout.push_back({static_cast<int>(runs.size()), drain.has_value()});
   }
   x.push_back(0.0);  // hold
-  pulses_[fraction] = std::move(layout);
+  layouts_[fraction] = std::move(layout);
   return x;
 }
 
 ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction) const {
-  const std::vector<int>& layout = pulses_.at(fraction);
+  const std::vector<AxisLayout>& layout = layouts_.at(fraction);
   ManeuverPlan plan;
   for (int i = 0; i < kAxisCount; ++i) {
     plan.axis[i].active = axes_[i].active;
@@ -138,11 +126,16 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
     auto& [t, v] = knots[i];
     // In order, ramps apart: a solve step that crosses pulses cannot reorder the knots.
     double earliest_s = ramp_s_;
-    for (int p = 0; p < layout[k]; ++p, j += 2) {
+    for (int p = 0; p < layout[k].pulses; ++p, j += 2) {
       Pulse pulse{std::clamp(x[j], earliest_s, std::max(earliest_s, horizon_s_)), 0.0};
       pulse.end_s = std::clamp(x[j + 1], pulse.start_s, std::max(pulse.start_s, horizon_s_));
       append_pulse(pulse, rate, ramp_s_, &t, &v);
       earliest_s = t.back() + ramp_s_;
+    }
+    if (layout[k].drain) {
+      const double speed = axes_[i].speed_limit;
+      drains_.add(static_cast<Axis>(i), x[j] * speed, x[j + 1] * speed, &t, &v);
+      j += 2;
     }
     if (t.back() > last_end_s) last = i, last_end_s = t.back();
   }
@@ -151,7 +144,8 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
   knots[last].second.push_back(0.0);
   for (int i : active_) {
     plan.axis[i].basis = Basis::piecewise_linear;
-    plan.axis[i].knots = on_sample_grid(knots[i].first, knots[i].second, 1.0 / r_.sample_hz);
+    plan.axis[i].knots =
+        on_sample_grid(RateProfile(knots[i].first, knots[i].second), 1.0 / r_.sample_hz);
   }
   return plan;
 }

@@ -3,11 +3,13 @@
 // ramps centred on them), then one hold after the last axis' end. Seeded from the speed-limited
 // optimum of the linear pendulum (reference_duration.hpp) at that coast speed, with the
 // dead-zone shortfall added to the travel; the hoist, which does not swing the payload, is one
-// pulse.
+// pulse. An axis whose servo would end its pulses with a position error beyond its rest band
+// gets drain spikes (drain_spike.hpp).
 #pragma once
 
 #include <map>
 
+#include "drain_spike.hpp"
 #include "solve_family.hpp"
 
 namespace swingfree::detail {
@@ -23,6 +25,10 @@ class PulseFamily final : public SolveFamily {
   std::vector<double> pulls(const std::vector<double>& x) const override;
 
  private:
+  struct AxisLayout {
+    int pulses{0};
+    bool drain{false};  // two more unknowns after the pulses: the drain spikes' areas / speed limit
+  };
   const ManeuverRequest& r_;
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
@@ -30,9 +36,10 @@ class PulseFamily final : public SolveFamily {
   // Pulse times and the hold stay within the request's own time horizon (the one without
   // max_duration): a solve step cannot send a pulse, and every later simulation, far out.
   double horizon_s_{0.0};
-  // Pulses per active axis for each coast speed seeded: the optimum's pulse count depends on
-  // the speed, and plan_at() decodes x in the layout its seed had.
-  mutable std::map<double, std::vector<int>> pulses_;
+  // The unknowns per active axis for each coast speed seeded: the optimum's pulse count depends
+  // on the speed, and plan_at() decodes x in the layout its seed had.
+  mutable std::map<double, std::vector<AxisLayout>> layouts_;
+  DrainSpikes drains_;
 };
 
 }  // namespace swingfree::detail

@@ -1,8 +1,9 @@
 // min_time across the workspace with default options: a fixed set of maneuvers of every kind
 // (three axes, slew and luff, slew only, luff only, hoist only, 1-3 deg moves; both saturation
 // modes), each checked by flying its plan again rather than by trusting the solver's flag; a
-// larger max_duration never gives a longer maneuver; and a long slew whose servo cannot hold
-// the joint in time is reported as infeasible, naming the tolerance it misses.
+// larger max_duration never gives a longer maneuver; and a long slew under saturation: avoid,
+// whose servo cannot be drained and so cannot hold the joint in time, is reported as
+// infeasible, naming the tolerance it misses.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -116,11 +117,14 @@ TEST(Workspace, ABoundBelowTheShortestPlanIsReportedNotMet) {
   ASSERT_FALSE(res.solver.violations.empty());
 }
 
-TEST(Workspace, ALongSlewTheServoCannotHoldInTimeIsReportedInfeasible) {
-  // Slew 0 -> 180 deg: the slew servo's speed loop follows at 0.972 of the command, so its
-  // integral path winds up ~3 deg, beyond the 1.36 deg its dead-zone holds; the joint then
-  // creeps on the slow position mode (0.088 1/s) for tens of seconds (docs/optimizer.md).
+TEST(Workspace, ALongSlewUnderAvoidCannotBeHeldInTimeAndSaysSo) {
+  // Slew 0 -> 180 deg within the linear range: the slew servo's speed loop follows at 0.972 of
+  // the command, so its integral path winds up ~3 deg, beyond the 1.36 deg its dead-zone holds,
+  // and only the amplifier's saturation (drain spikes, not allowed here) drains it faster than
+  // the slow position mode (0.088 1/s) does: the joint creeps for tens of seconds
+  // (docs/optimizer.md, "What the servo model allows").
   ManeuverRequest r;
+  r.saturation = Saturation::avoid;
   r.start = {0.0, deg_to_rad(50.0), 1.0};
   r.end = {deg_to_rad(180.0), deg_to_rad(50.0), 1.0};
   const ManeuverResult res = optimize(r);
