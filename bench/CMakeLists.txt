@@ -20,3 +20,8 @@ find_package(Threads REQUIRED)
 add_executable(session_load session_load.cpp)
 target_link_libraries(session_load PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
   Threads::Threads)
+
+# `new_user_requests`: the table of docs/optimizer.md, "What a new user sees"
+# (scripts/new_user_requests.sh).
+add_executable(new_user_requests new_user_requests.cpp)
+target_link_libraries(new_user_requests PRIVATE swingfree::plan)
