@@ -10,6 +10,8 @@ add_library(independent_crane STATIC
 target_include_directories(independent_crane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(independent_crane PUBLIC swingfree::diagnose Eigen3::Eigen)
 
-add_executable(independent_crane_tests test/agreement_test.cpp test/mechanisms_test.cpp)
-target_link_libraries(independent_crane_tests PRIVATE independent_crane GTest::gtest_main)
+add_executable(independent_crane_tests test/agreement_test.cpp test/mechanisms_test.cpp
+  test/plans_flown_test.cpp)
+target_link_libraries(independent_crane_tests PRIVATE independent_crane swingfree::plan
+  GTest::gtest_main)
 gtest_discover_tests(independent_crane_tests DISCOVERY_TIMEOUT 60)

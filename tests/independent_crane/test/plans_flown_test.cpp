@@ -1,0 +1,94 @@
+// Maneuvers the optimizer plans on the core's model, flown on the independent engine (its own
+// formulation, drive chain, RK 3/8 at 0.8 ms across knots): they must meet the same tolerances
+// there, residual swing within 1 % of the peak and joints held within 0.1 deg and 2 mm. This is
+// the margin a plan needs for a crane that is not exactly the model. The cases include long
+// slews whose servo error is drained by spikes beyond the saturated speed, the part of a plan
+// that leans hardest on the servo model.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "independent_crane/fly.hpp"
+#include "swingfree/plan/metrics.hpp"
+#include "swingfree/plan/optimizer.hpp"
+#include "swingfree/plan/plan_evaluation.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/units.hpp"
+
+namespace independent_crane {
+namespace {
+
+using namespace swingfree;
+
+// A boom configuration in user units.
+StartConfiguration at(double slew_deg, double luff_deg, double cable_m) {
+  return {deg_to_rad(slew_deg), deg_to_rad(luff_deg), cable_m};
+}
+
+// The metrics of a run flown on the engine, by the core's own definitions: the engine's log
+// streamed into MetricsSink as samples.
+ManeuverMetrics metrics_on_engine(const ManeuverRequest& r, const ManeuverPlan& plan) {
+  MetricsSpec spec =
+      make_metrics_spec(r.model, plan.duration_s(), r.end, r.residual_tolerance_pct,
+                        r.position_tolerance_rad, r.cable_tolerance_m);
+  // As the optimizer holds them: from one slowest period after tf.
+  spec.hold_from_s =
+      spec.command_end_s +
+      pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
+  const JointCommands commands = plan.commands();
+  const MeasuredRun run = fly(Crane{r.model}, commands, r.start,
+                              spec.window_end_s + 2.0 / r.sample_hz, SensorModel::exact());
+  MetricsSink sink(r.model, commands, r.start, spec);
+  for (std::size_t k = 0; k < run.size(); ++k) {
+    Sample s;
+    s.t_s = static_cast<double>(k) / run.sample_hz;
+    for (int a = 0; a < kAxisCount; ++a) {
+      s.cmd_rate[a] = commands.axis[a].rate_at(s.t_s);
+      s.joint[a] = run.joint[a][k];
+      s.joint_rate[a] = k == 0 ? 0.0 : (run.joint[a][k] - run.joint[a][k - 1]) * run.sample_hz;
+    }
+    s.swing_tangential_rad = run.swing_tangential_rad[k];
+    s.swing_radial_rad = run.swing_radial_rad[k];
+    if (!sink.on_sample(s)) break;
+  }
+  return sink.result();
+}
+
+TEST(PlansFlownOnTheIndependentEngine, MeetTheirTolerancesThere) {
+  struct Case {
+    const char* name;
+    StartConfiguration start, end;
+  };
+  const Case cases[] = {
+      {"paper case", at(0.0, 65.0, 1.0), at(40.0, 35.0, 1.0)},
+      {"slew 120 deg", at(0.0, 50.0, 1.0), at(120.0, 50.0, 1.0)},
+      {"slew -60 -> 60 deg", at(-60.0, 45.0, 1.0), at(60.0, 45.0, 1.0)},
+      {"three axes, long slew", at(-128.89, 66.01, 0.87), at(-286.63, 62.06, 0.85)},
+      {"luff 30 -> 70 deg", at(10.0, 30.0, 1.0), at(10.0, 70.0, 1.0)},
+      {"hoisting", at(0.0, 45.0, 1.2), at(30.0, 55.0, 0.8)},
+      {"2 deg slew", at(158.09, 65.60, 1.22), at(160.09, 65.60, 1.22)},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    ManeuverRequest r;
+    r.start = c.start;
+    r.end = c.end;
+    const ManeuverResult res = optimize(r);
+    ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+    const ManeuverMetrics m = metrics_on_engine(r, res.plan);
+    ASSERT_TRUE(m.completed);
+    std::printf("%-22s %6.2f s: residual %.2f %% of the peak (core %.2f %%), held slew %.3f deg "
+                "luff %.3f deg cable %.4f m\n",
+                c.name, res.duration_s, m.residual_of_peak_pct,
+                res.metrics_servo.residual_of_peak_pct, rad_to_deg(m.held_joint_error[0]),
+                rad_to_deg(m.held_joint_error[1]), m.held_joint_error[2]);
+    for (const std::string& v : tolerance_violations(r, m, r.start.cable_m)) ADD_FAILURE() << v;
+  }
+}
+
+}  // namespace
+}  // namespace independent_crane
