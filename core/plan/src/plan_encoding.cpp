@@ -76,7 +76,11 @@ ManeuverPlan PlanEncoding::decode(const double* x, double time_limit_s) const {
     const double lo = tf_min(c, distance, time_limit_s);
     const double tf = lo + xa[0] * (time_limit_s - lo);
     const double s = xa[1] * pulse_sum_max(c, distance, tf);
-    out.profile = BangCoastBang{2.0 * s * xa[2], 2.0 * s * (1.0 - xa[2]), tf, distance};
+    // At xa[1] = 1 the pulses may fill tf (no coast); the first one ends where the second
+    // starts then, rather than a rounding error after it.
+    const double tp2 = 2.0 * s * (1.0 - xa[2]);
+    const double tp1 = std::min(2.0 * s * xa[2], tf - tp2);
+    out.profile = BangCoastBang{tp1, tp2, tf, distance};
   }
   return plan;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -37,6 +38,7 @@ void check_plan(const ManeuverRequest& r, const PlanEncoding& enc, const Maneuve
     EXPECT_LE(b.tf_s, time_limit_s + 1e-12);
     EXPECT_NEAR(b.distance, m.requested_distance, enc.offset_range(a) + 1e-12);
     const RateProfile p = b.to_rate_profile();
+    ASSERT_TRUE(std::is_sorted(p.knot_times_s().begin(), p.knot_times_s().end()));
     // The commanded distance is reached at tf and kept.
     EXPECT_NEAR(p.integral_to(b.tf_s), b.distance, 1e-9 * std::abs(b.distance) + 1e-12);
     EXPECT_NEAR(p.integral_to(b.tf_s + 5.0), b.distance, 1e-9 * std::abs(b.distance) + 1e-12);
@@ -70,6 +72,28 @@ TEST(PlanEncoding, EveryBoxPointIsAValidPlan) {
     for (int k = 0; k < kPoints; ++k) {
       for (double& v : x) v = k == 0 ? 0.0 : (k == 1 ? 1.0 : u(rng));  // corners too
       check_plan(r, enc, enc.decode(x.data(), time_horizon_s(r)), time_horizon_s(r));
+    }
+  }
+}
+
+// At the largest pulse sum the pulses fill the duration: no coast, and the first pulse's end
+// meets the second's start exactly instead of overlapping it by a rounding error (the knots of
+// the rate profile stay in order).
+TEST(PlanEncoding, PulsesThatFillTheDurationMeetWithoutOverlap) {
+  const ManeuverRequest r = three_axis(Saturation::allowed);
+  const PlanEncoding enc(r, /*free_distance=*/true);
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> x(12);
+  for (int k = 0; k < kPoints; ++k) {
+    for (double& v : x) v = u(rng);
+    for (int axis = 0; axis < 3; ++axis) x[4 * axis + 1] = 1.0;  // the largest pulse sum
+    const ManeuverPlan plan = enc.decode(x.data(), time_horizon_s(r));
+    check_plan(r, enc, plan, time_horizon_s(r));
+    for (const AxisManeuver& m : plan.axis) {
+      // Without a peak limit the largest pulse sum is tf itself.
+      EXPECT_GE(m.profile.coast_s(), 0.0);
+      EXPECT_LE(m.profile.coast_s(), 1e-12 * m.profile.tf_s);
     }
   }
 }

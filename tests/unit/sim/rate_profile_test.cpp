@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "swingfree/sim/bang_coast_bang.hpp"
 
 namespace swingfree {
@@ -31,6 +35,42 @@ TEST(BangCoastBang, ReachesItsDistance) {
   EXPECT_DOUBLE_EQ(p.rate_at(2.0), 8.0 / 9.0);
   EXPECT_DOUBLE_EQ(p.rate_at(2.75), 4.0 / 9.0);
   EXPECT_DOUBLE_EQ(p.rate_at(3.0), 0.0);
+}
+
+// Pulses that fill tf to within a few ulps: valid() (and coast_s() >= 0, what the BCB reader
+// checks) holds exactly when the profile's knots are in order, so a valid profile is one the
+// RateProfile constructor accepts.
+TEST(BangCoastBang, ValidExactlyWhenItsKnotsAreInOrder) {
+  // tf - tp1 - tp2 is 0 here, but tf - tp2 rounds below tp1; and the other way round.
+  const BangCoastBang overlapping{0.7403301486337065, 1.921899162809198, 2.6622293114429043, 1.0};
+  EXPECT_LT(overlapping.tf_s - overlapping.tp2_s, overlapping.tp1_s);
+  EXPECT_FALSE(overlapping.valid());
+  EXPECT_LT(overlapping.coast_s(), 0.0);
+  const BangCoastBang touching{3.2727656211305636, 0.3246485881563351, 3.5974142092868986, 1.0};
+  EXPECT_GE(touching.tf_s - touching.tp2_s, touching.tp1_s);
+  EXPECT_TRUE(touching.valid());
+
+  std::mt19937 rng(20261215);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> ulps(-2, 2);
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double tf = 0.1 + 10.0 * u(rng), tp1 = tf * u(rng);
+    double tp2 = tf - tp1;
+    for (int n = ulps(rng); n != 0; n += n > 0 ? -1 : 1) tp2 = std::nextafter(tp2, n * 1e300);
+    const BangCoastBang b{tp1, tp2, tf, 1.0};
+    ASSERT_EQ(b.valid(), tf - tp2 >= tp1) << tp1 << " " << tp2 << " " << tf;
+    if (!b.valid()) {
+      ++invalid;
+      continue;
+    }
+    ++valid;
+    const RateProfile p = b.to_rate_profile();
+    const std::vector<double>& t = p.knot_times_s();
+    ASSERT_TRUE(std::is_sorted(t.begin(), t.end())) << tp1 << " " << tp2 << " " << tf;
+  }
+  EXPECT_GT(valid, 1000);
+  EXPECT_GT(invalid, 1000);
 }
 
 }  // namespace

@@ -13,7 +13,10 @@ struct BangCoastBang {
   double tf_s{0.0};
   double distance{0.0};  // rad (slew, luff) or m (hoist)
 
-  double coast_s() const { return tf_s - tp1_s - tp2_s; }
+  // From the end of the first pulse to the start of the second (the profile's knots tp1 and
+  // tf - tp2), so that it is negative exactly when the knots are out of order; tf - tp1 - tp2
+  // rounds differently and may not be.
+  double coast_s() const { return (tf_s - tp2_s) - tp1_s; }
   double peak_rate() const;
   // tp1, tp2 >= 0, coast >= 0 and tf > 0: the conditions under which the profile exists.
   bool valid() const;
