@@ -4,6 +4,7 @@
 // pendulum x'' + w^2 x = -a(t) (docs/linear-model.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "swingfree/sim/shaped_step.hpp"
@@ -53,6 +54,31 @@ TEST(ShapedStep, KnotsMoveTheCommandedDistanceInTheDurationItsFieldsSay) {
   EXPECT_NEAR(s.tf_s(), 40.0 / 13.0 + 0.6 * 1.003 + 0.4 * 1.003 + 0.04 + 0.3, 1e-12);
   EXPECT_EQ(p.rate_at(s.tf_s() - 0.1), 0.0);  // held at zero
   EXPECT_LT(p.rate_at(1.5), 0.0);             // moving in the distance's direction
+}
+
+// Both levels 1 make a plain speed step: the level steps are part of the coast, so their lengths
+// change nothing, even when one is longer than the whole move (2.5 s against 1.54 s); the knots
+// stay in order and the move takes distance / speed + one ramp.
+TEST(ShapedStep, APlainSpeedStepIsTheSameForAnyStepLength) {
+  const double speed = deg_to_rad(13.0), distance = deg_to_rad(20.0);
+  ShapedStep shortest = zero_vibration_step(distance, speed, 0.08);  // steps one ramp long
+  shortest.first_level = shortest.last_level = 1.0;
+  for (double step_s : {0.04, 0.3, 1.003, 2.5}) {
+    for (bool first : {false, true}) {
+      ShapedStep plain = shortest;
+      (first ? plain.first_s : plain.last_s) = step_s;
+      ASSERT_TRUE(plain.valid()) << step_s;
+      const RateProfile p = plain.to_rate_profile();
+      const std::vector<double>& t = p.knot_times_s();
+      ASSERT_TRUE(std::is_sorted(t.begin(), t.end())) << step_s;
+      EXPECT_NEAR(plain.tf_s(), distance / speed + 0.04, 1e-12) << step_s;
+      EXPECT_DOUBLE_EQ(p.end_time_s(), plain.tf_s()) << step_s;
+      EXPECT_NEAR(p.integral_to(p.end_time_s()), distance, 1e-15) << step_s;
+      for (double time = 0.0; time < plain.tf_s() + 0.1; time += 0.01) {
+        EXPECT_NEAR(p.rate_at(time), shortest.to_rate_profile().rate_at(time), 1e-12) << time;
+      }
+    }
+  }
 }
 
 TEST(ShapedStep, ZeroVibrationLevelsLeaveTheLinearPendulumStillForAnyCoast) {

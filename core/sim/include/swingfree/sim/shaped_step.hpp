@@ -30,12 +30,14 @@ struct ShapedStep {
   double hold_s{0.0};
 
   // Start of the fall's first ramp; from the travel: speed * (coast_end - (1 - first_level)
-  // first_s + last_level last_s) = |distance|.
+  // first_s + last_level last_s) = |distance|. A step at level 1 is part of the coast: where
+  // the coast is shorter than it, it counts one ramp long, which changes nothing of the command
+  // and keeps the knots in order (a plain speed step: both levels 1).
   double coast_end_s() const;
-  double tf_s() const { return coast_end_s() + last_s + ramp_s + hold_s; }
-  // Positive speed, ramps and levels, both level steps at least a ramp long, a coast of at
-  // least a ramp and no negative hold: the knots are in order and the profile is what the
-  // fields say.
+  double tf_s() const;  // coast_end_s() + last step + ramp + hold
+  // Positive speed, ramps and levels, both level steps at least a ramp long, the fall starting
+  // no earlier than the rise ends and no negative hold: the knots are in order and the profile
+  // is what the fields say.
   bool valid() const;
   RateProfile to_rate_profile() const;
 };
