@@ -45,7 +45,8 @@ if(SWINGFREE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(SWINGFREE_BUILD_FUZZERS)
+# The fuzz targets' replays are tests of every build; the libFuzzer targets need clang.
+if(SWINGFREE_BUILD_TESTS OR SWINGFREE_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
