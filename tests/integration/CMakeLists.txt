@@ -4,6 +4,7 @@
 add_executable(server_tests
   sha256_test.cpp
   server_config_test.cpp
+  access_policy_test.cpp
   metrics_test.cpp
   commands_csv_test.cpp
   openapi_routes_test.cpp
