@@ -33,10 +33,10 @@ if [[ "${1:-asan}" == asan || -z "${1:-}" ]]; then
   # deployment and CLI checks, the long optimizer scenarios and the two that wait longest on
   # simulated jobs (kill9_mid_job, single_flight: 111 s and 66 s instrumented), the diagnosis'
   # own test suite (diagnose_tests), sim_tests' slow reference integrations and the plan tests
-  # that run whole optimizations over and over (below: 1.7-12.5 s each in Release, 42 s of the
-  # suite's 48; instrumented several times that). The Release stage runs them all.
+  # that run whole optimizations over and over (below: 1.7-12.5 s each in Release, 44 s of the
+  # suite's 48; instrumented up to 27 times that). The Release stage runs them all.
   build-asan/tests/unit/sim/sim_tests --gtest_brief=1 --gtest_filter='-ConstraintReference.*'
-  build-asan/tests/unit/plan/plan_tests --gtest_brief=1 --gtest_filter='-PaperExperiment.*:Robust.*:Solver.SameRequestSameResultBits:Solver.ReportsItsAlgorithmsAndCommands:Workspace.EveryCase*:Workspace.ALargerBound*:Workspace.ABoundBelow*'
+  build-asan/tests/unit/plan/plan_tests --gtest_brief=1 --gtest_filter='-PaperExperiment.*:Robust.*:MinTime.BangCoastBangMoreChains*:Solver.SameRequestSameResultBits:Solver.ReportsItsAlgorithmsAndCommands:Workspace.EveryCase*:Workspace.ALargerBound*:Workspace.ABoundBelow*'
   build-asan/tests/unit/api/api_tests --gtest_brief=1
   build-asan/tests/unit/storage/storage_tests --gtest_brief=1
   build-asan/tests/integration/server_tests --gtest_brief=1
