@@ -2,7 +2,7 @@
 # separation, localization, bad input. `diagnosis_confusion` is the full sweep behind
 # scripts/confusion_matrix.sh (not a test).
 add_library(diagnosis_synthetic STATIC synthetic_runs.cpp withheld_effects.cpp)
-target_link_libraries(diagnosis_synthetic PUBLIC swingfree::diagnose)
+target_link_libraries(diagnosis_synthetic PUBLIC independent_crane swingfree::diagnose)
 
 add_executable(diagnose_tests
   diagnosis_run_test.cpp

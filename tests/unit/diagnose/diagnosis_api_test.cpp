@@ -22,7 +22,7 @@ std::string run_log_text(const CraneModel& model, unsigned seed) {
   spec.seed = seed;
   const testing::SyntheticManeuver m = testing::synthetic_maneuvers(spec).front();
   SimulationOptions options;
-  options.duration_s = m.commands.end_time_s();
+  options.duration_s = m.duration_s;
   const RunLog log = simulate_run(model, m.commands, m.start, options);
   std::ostringstream out;
   api::write_run_log_csv(out, log.samples);

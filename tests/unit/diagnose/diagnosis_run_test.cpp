@@ -66,11 +66,19 @@ TEST(ValidateRuns, NamesEveryProblem) {
 TEST(SimulateSignals, AreTheSimulatorsSamplesOnTheRunsGrid) {
   testing::SyntheticSpec spec;
   spec.runs = 1;
-  spec.swing_noise_deg = 0.0;
-  spec.joint_quantum_deg = 0.0;
-  spec.cable_quantum_m = 0.0;
+  const testing::SyntheticManeuver m = testing::synthetic_maneuvers(spec).front();
   const CraneModel model = paper_servo_model();
-  const MeasuredRun run = testing::synthetic_runs(model, spec).front();
+  SimulationOptions options;
+  options.duration_s = m.duration_s;
+  const RunLog log = simulate_run(model, m.commands, m.start, options);
+  MeasuredRun run;
+  run.commands = m.commands;
+  run.start = m.start;
+  for (const Sample& s : log.samples) {
+    for (int a = 0; a < kAxisCount; ++a) run.joint[a].push_back(s.joint[a]);
+    run.swing_tangential_rad.push_back(s.swing_tangential_rad);
+    run.swing_radial_rad.push_back(s.swing_radial_rad);
+  }
   const RunSignals s = simulate_signals(model, run);
   ASSERT_TRUE(s.completed);
   ASSERT_EQ(s.swing_tangential_rad.size(), run.size());
@@ -81,12 +89,15 @@ TEST(SimulateSignals, AreTheSimulatorsSamplesOnTheRunsGrid) {
 }
 
 TEST(ReplaySignals, OfTheSmoothedMeasuredJointsFollowTheSimulatedSwing) {
-  // The payload stage of a run logged from the model itself: replaying the payload on the
-  // quantized, smoothed joints must reproduce the logged swing to well within a tenth of a
-  // degree, or the payload stage would show a gap that is not there.
+  // The payload stage of a run of the model's own crane (flown by the independent engine):
+  // replaying the payload on the quantized, smoothed joints must reproduce the logged swing to
+  // well within a tenth of a degree, or the payload stage would show a gap that is not there.
+  // The logger reads on time here: its timing is the subject of the stage tests.
   testing::SyntheticSpec spec;
   spec.runs = 1;
-  spec.swing_noise_deg = 0.0;
+  spec.sensor.swing_noise_deg = 0.0;
+  spec.sensor.jitter_s = 0.0;
+  spec.sensor.skew_s = {};
   const CraneModel model = paper_servo_model();
   const MeasuredRun run = testing::synthetic_runs(model, spec).front();
   const RunSignals s = replay_signals(model, smoothed_motion(run).path);

@@ -94,9 +94,12 @@ TEST(Localization, OfTheTrueModelHasNoGapAboveTheNoise) {
   spec.runs = 2;
   const auto runs = testing::synthetic_runs(model, spec);
   const StageAnalysis a = analyze_stages(model, runs);
+  // Above the sensor noise and the logger's late reading of the swing, only what differentiating
+  // quantized joints twice (payload stage) leaves.
+  const testing::LoggerFloor floor = testing::logger_floor(runs, spec.sensor);
   for (int c = 0; c < 2; ++c) {
-    EXPECT_LT(rad_to_deg(a.figures.full_swing_rms_rad[c]), 0.025);
-    EXPECT_LT(rad_to_deg(a.figures.payload_swing_rms_rad[c]), 0.03);
+    EXPECT_LT(a.figures.full_swing_rms_rad[c], 1.25 * floor.channel_rad[c]);
+    EXPECT_LT(a.figures.payload_swing_rms_rad[c], 1.5 * floor.channel_rad[c]);
   }
   EXPECT_LT(rad_to_deg(a.figures.joint_rms[0]), 0.01);
 }

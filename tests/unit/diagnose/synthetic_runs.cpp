@@ -4,6 +4,7 @@
 #include <random>
 #include <string>
 
+#include "independent_crane/fly.hpp"
 #include "swingfree/sim/bang_coast_bang.hpp"
 #include "swingfree/sim/units.hpp"
 
@@ -18,17 +19,6 @@ void append_move(double t0, const BangCoastBang& b, std::vector<double>& t, std:
     t.push_back(t0 + tk);
     r.push_back(rk);
   }
-}
-
-// The profile sampled at the log rate, as a run log records it.
-RateProfile sampled(const RateProfile& p, double sample_hz, double duration_s) {
-  std::vector<double> t, r;
-  const int n = static_cast<int>(std::floor(duration_s * sample_hz + 1e-9)) + 1;
-  for (int k = 0; k < n; ++k) {
-    t.push_back(k / sample_hz);
-    r.push_back(p.empty() ? 0.0 : p.rate_at(k / sample_hz));
-  }
-  return RateProfile(t, r);
 }
 
 }  // namespace
@@ -66,39 +56,47 @@ std::vector<SyntheticManeuver> synthetic_maneuvers(const SyntheticSpec& spec) {
       profile[a] = RateProfile(t, r);
       end_s = std::max(end_s, axis_end);
     }
-    const double duration = end_s + spec.residual_s;
-    for (int a = 0; a < kAxisCount; ++a) m.commands.axis[a] = sampled(profile[a], spec.sample_hz, duration);
+    m.duration_s = end_s + spec.residual_s;
+    for (int a = 0; a < kAxisCount; ++a) m.commands.axis[a] = profile[a];
     out.push_back(std::move(m));
   }
   return out;
 }
 
-std::vector<MeasuredRun> synthetic_runs(const CraneModel& truth, const SyntheticSpec& spec) {
-  std::mt19937 rng(spec.seed + 7919u);
-  std::normal_distribution<double> noise(0.0, deg_to_rad(spec.swing_noise_deg));
-  const double q = deg_to_rad(spec.joint_quantum_deg);
-  auto quantize = [](double v, double quantum) { return quantum > 0.0 ? std::round(v / quantum) * quantum : v; };
+std::vector<MeasuredRun> synthetic_runs(const independent_crane::Crane& truth,
+                                        const SyntheticSpec& spec) {
   std::vector<MeasuredRun> out;
-  int index = 0;
+  independent_crane::SensorModel sensor = spec.sensor;
   for (const SyntheticManeuver& m : synthetic_maneuvers(spec)) {
-    SimulationOptions options;
-    options.sample_hz = spec.sample_hz;
-    options.duration_s = m.commands.end_time_s();
-    const RunLog log = simulate_run(truth, m.commands, m.start, options);
-    MeasuredRun run;
-    run.name = "synthetic-" + std::to_string(index++);
-    run.sample_hz = spec.sample_hz;
-    run.commands = m.commands;
-    for (const Sample& s : log.samples) {
-      for (int a = 0; a < kAxisCount; ++a) {
-        run.joint[a].push_back(quantize(s.joint[a], a == 2 ? spec.cable_quantum_m : q));
-      }
-      run.swing_tangential_rad.push_back(s.swing_tangential_rad + noise(rng));
-      run.swing_radial_rad.push_back(s.swing_radial_rad + noise(rng));
-    }
-    run.start = {run.joint[0][0], run.joint[1][0], run.joint[2][0]};
-    out.push_back(std::move(run));
+    sensor.seed = spec.seed + 7919u + static_cast<std::uint32_t>(out.size());
+    out.push_back(independent_crane::fly(truth, m.commands, m.start, m.duration_s, sensor,
+                                         "synthetic-" + std::to_string(out.size())));
   }
+  return out;
+}
+
+std::vector<MeasuredRun> synthetic_runs(const CraneModel& truth, const SyntheticSpec& spec) {
+  return synthetic_runs(independent_crane::Crane{truth}, spec);
+}
+
+LoggerFloor logger_floor(const std::vector<MeasuredRun>& runs,
+                         const independent_crane::SensorModel& sensor) {
+  const double noise = deg_to_rad(sensor.swing_noise_deg);
+  std::array<double, 2> rate_sq{};
+  std::size_t n = 0;
+  for (const MeasuredRun& r : runs) {
+    const std::vector<double>* swing[2] = {&r.swing_tangential_rad, &r.swing_radial_rad};
+    for (int c = 0; c < 2; ++c) {
+      for (double v : smooth_local_quadratic(*swing[c], r.sample_hz, 5).rate) rate_sq[c] += v * v;
+    }
+    n += r.size();
+  }
+  LoggerFloor out;
+  for (int c = 0; c < 2; ++c) {
+    const double late_sq = std::pow(sensor.skew_s[3 + c], 2) + std::pow(sensor.jitter_s, 2);
+    out.channel_rad[c] = std::sqrt(noise * noise + rate_sq[c] / n * late_sq);
+  }
+  out.pooled_rad = std::sqrt(0.5 * (std::pow(out.channel_rad[0], 2) + std::pow(out.channel_rad[1], 2)));
   return out;
 }
 

@@ -1,11 +1,15 @@
-// Measured runs made with the project's simulator: seeded random bang-coast-bang maneuvers (some
-// with a reversal), flown on a "true" model, logged at 100 Hz with encoder quantization on the
-// joints and Gaussian noise on the swing, as a real crane's logs would be.
+// Measured runs for the diagnosis tests, made by the independent engine (tests/independent_crane),
+// never by the simulator the diagnosis predicts with: seeded random bang-coast-bang maneuvers
+// (some with a reversal), flown on a "true" crane and logged as a real crane's logs would be
+// (noise, encoder quantization, sample-time jitter, skew between channels).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "independent_crane/crane.hpp"
+#include "independent_crane/sensor.hpp"
 #include "swingfree/diagnose/diagnosis_run.hpp"
 #include "swingfree/sim/crane_model.hpp"
 
@@ -14,23 +18,38 @@ namespace swingfree::testing {
 struct SyntheticSpec {
   int runs{4};
   std::uint32_t seed{1};
-  double swing_noise_deg{0.02};  // standard deviation
-  double joint_quantum_deg{0.01};
-  double cable_quantum_m{1e-4};
-  double sample_hz{100.0};
+  independent_crane::SensorModel sensor{};  // its seed is replaced per run
   double residual_s{4.0};  // logged time after the last command
   bool move_luff{true};
   bool move_hoist{false};
 };
 
-// The maneuvers of a spec: commands sampled at the log rate (the run-log convention) and starts.
+// The maneuvers of a spec: the operator's commands (bang-coast-bang knots), starts and how long
+// each run is logged.
 struct SyntheticManeuver {
   JointCommands commands;
   StartConfiguration start;
+  double duration_s{0.0};
 };
 std::vector<SyntheticManeuver> synthetic_maneuvers(const SyntheticSpec& spec);
 
-// The maneuvers of the spec flown on `truth` and logged with the spec's noise.
+// The maneuvers of the spec flown on `truth` by the independent engine and logged by the spec's
+// sensor.
+std::vector<MeasuredRun> synthetic_runs(const independent_crane::Crane& truth,
+                                        const SyntheticSpec& spec);
+// The same for a crane that is exactly a model of the library.
 std::vector<MeasuredRun> synthetic_runs(const CraneModel& truth, const SyntheticSpec& spec);
+
+// What a perfect model still misses of logged swing, per swing channel (tangential, radial) and
+// pooled over both, rad: the sensor noise and the logger's late reading, the swing rate times the
+// channel's skew and jitter (read at t + skew + jitter instead of t: an error of
+// rate x (skew + jitter), RMS rate_rms x sqrt(skew^2 + jitter^2)). The rate is the measured
+// swing's, smoothed.
+struct LoggerFloor {
+  std::array<double, 2> channel_rad{};
+  double pooled_rad{0.0};
+};
+LoggerFloor logger_floor(const std::vector<MeasuredRun>& runs,
+                         const independent_crane::SensorModel& sensor);
 
 }  // namespace swingfree::testing

@@ -120,7 +120,8 @@ TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = 31;
-  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(truth, spec));
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(truth, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
   ASSERT_EQ(r.selected.size(), 2u);
   EXPECT_EQ(r.selected[0].candidate.label(), "speed_saturation(slew)");
   EXPECT_EQ(r.selected[1].candidate.label(), "transport_delay(slew)");
@@ -131,7 +132,8 @@ TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
   EXPECT_FALSE(r.selected[0].identified[1]);
   EXPECT_NEAR(r.selected[1].values[0], 0.15, 0.01);
   EXPECT_NEAR(r.calibrated_model.actuators.of(Axis::slew).v_max_V, 6.5, 0.2);
-  EXPECT_LT(rad_to_deg(r.heldout_rms_after_rad), 0.03);
+  // Down to 1.5 times what even the true model misses (noise and the logger's timing).
+  EXPECT_LT(r.heldout_rms_after_rad, 1.5 * testing::logger_floor(runs, spec.sensor).pooled_rad);
 }
 
 TEST(NoEffect, GivesAnEmptyVerdict) {
@@ -139,10 +141,13 @@ TEST(NoEffect, GivesAnEmptyVerdict) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = 41;
-  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(nominal, spec));
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(nominal, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
   EXPECT_FALSE(r.significant_gap);
   EXPECT_TRUE(r.selected.empty());
-  EXPECT_NEAR(rad_to_deg(r.heldout_rms_before_rad), 0.02, 0.003);  // the sensor noise
+  // The sensor noise and the logger's late reading of the swing.
+  EXPECT_NEAR(r.heldout_rms_before_rad, testing::logger_floor(runs, spec.sensor).pooled_rad,
+              deg_to_rad(0.003));
   EXPECT_NEAR(rad_to_deg(r.noise_rms_rad), 0.02, 0.002);
   EXPECT_DOUBLE_EQ(r.heldout_rms_after_rad, r.heldout_rms_before_rad);
 }
@@ -174,7 +179,7 @@ TEST(MixedSampleRates, AreDiagnosedEachOnItsOwnGrid) {
   fast.runs = slow.runs = 2;
   fast.seed = 71;
   slow.seed = 72;
-  slow.sample_hz = 40.0;
+  slow.sensor.sample_hz = 40.0;
   slow.residual_s = 6.0;
   std::vector<MeasuredRun> runs = testing::synthetic_runs(truth, fast);
   for (MeasuredRun& r : testing::synthetic_runs(truth, slow)) runs.push_back(std::move(r));
