@@ -145,6 +145,15 @@ json effect_params_json(const EffectCandidate& candidate, const std::vector<doub
   return out;
 }
 
+namespace {
+
+// Runs behind each held-out prediction's fits: all but the one held out, or all but the split's.
+std::size_t fitted_on_runs(const DiagnosisReport& r, std::size_t runs) {
+  return runs - (r.leave_one_out ? 1 : r.heldout_runs.size());
+}
+
+}  // namespace
+
 json diagnosis_report_json(const DiagnosisReport& r, const std::vector<MeasuredRun>& runs) {
   json candidates = json::array();
   for (const CandidateScore& s : r.candidates) candidates.push_back(candidate_json(s));
@@ -167,14 +176,22 @@ json diagnosis_report_json(const DiagnosisReport& r, const std::vector<MeasuredR
         {"heldout_rms_before_deg", deg(r.heldout_rms_before_rad)},
         {"heldout_rms_after_deg", deg(r.heldout_rms_after_rad)},
         {"heldout_shrink_pct", r.heldout_shrink_pct},
-        {"unexplained_pct", r.unexplained_pct}}},
+        {"unexplained_pct", r.unexplained_pct},
+        {"unexplained", r.unexplained},
+        {"unexplained_where", r.unexplained ? cell_json(r.unexplained_where) : json(nullptr)}}},
       {"remainder",
        {{"where", cell_json(r.calibrated.where())},
         {"localization", localization_json(r.calibrated)}}},
       {"figures",
        {{"nominal", figures_json(r.nominal.figures)},
         {"calibrated", figures_json(r.calibrated.figures)}}},
-      {"heldout", {{"mode", r.leave_one_out ? "leave_one_run_out" : "explicit"}, {"runs", heldout}}},
+      // What the held-out figures rest on: how many runs are scored, each predicted by fits on how
+      // many others.
+      {"heldout",
+       {{"mode", r.leave_one_out ? "leave_one_run_out" : "explicit"},
+        {"runs", heldout},
+        {"run_count", r.heldout_runs.size()},
+        {"fitted_on_runs", fitted_on_runs(r, runs.size())}}},
       {"noise_rms_deg", deg(r.noise_rms_rad)},
       {"runs", std::move(names)},
   };
@@ -197,8 +214,13 @@ std::string diagnosis_summary(const DiagnosisReport& r) {
     s += (i ? " + " : "") + std::string(effect_name(c.candidate.effect)) + " (" + params_text(c) + ")";
   }
   s += "; held-out swing error " + before + " → " + format("%.3g°", deg(r.heldout_rms_after_rad)) +
-       " (" + format("%+.0f", -r.heldout_shrink_pct) + " %)";
-  if (r.unexplained_pct >= 20.0) {
+       " (" + format("%+.0f", -r.heldout_shrink_pct) + " %, " +
+       std::to_string(r.heldout_runs.size()) + " held-out runs)";
+  if (r.unexplained) {
+    s += "; unexplained: " + format("%.0f", r.unexplained_pct) +
+         " % of the gap above the noise remains, in " + where_text(r.unexplained_where) +
+         ", beyond what these effects can be";
+  } else if (r.unexplained_pct >= 20.0) {
     s += "; " + format("%.0f", r.unexplained_pct) + " % of the gap above the noise remains, in " +
          where_text(r.calibrated.where());
   }

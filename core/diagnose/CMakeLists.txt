@@ -6,5 +6,6 @@ swingfree_core_room(diagnose
     src/diagnosis_stages.cpp
     src/diagnosis_effects.cpp
     src/diagnosis_fit.cpp
+    src/diagnosis_track.cpp
     src/diagnosis.cpp
   LINKS swingfree::sim)

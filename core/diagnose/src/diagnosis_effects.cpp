@@ -10,15 +10,16 @@ namespace swingfree {
 
 namespace {
 
-// Commanded rate extremes of one axis over all runs (max positive, max |negative|).
-struct CommandedRange {
+// Rate extremes of one axis over all runs (max positive, max |negative|): of the commands, and of
+// the measured joints (smoothed as the diagnosis smooths them).
+struct RateRange {
   double positive{0.0};
   double negative{0.0};
   double peak() const { return std::max(positive, negative); }
 };
 
-CommandedRange commanded_range(const std::vector<MeasuredRun>& runs, int axis) {
-  CommandedRange r;
+RateRange commanded_range(const std::vector<MeasuredRun>& runs, int axis) {
+  RateRange r;
   for (const MeasuredRun& run : runs) {
     for (double v : run.commands.axis[axis].knot_rates()) {
       r.positive = std::max(r.positive, v);
@@ -26,6 +27,31 @@ CommandedRange commanded_range(const std::vector<MeasuredRun>& runs, int axis) {
     }
   }
   return r;
+}
+
+RateRange observed_range(const std::vector<MeasuredRun>& runs, int axis) {
+  RateRange r;
+  for (const MeasuredRun& run : runs) {
+    for (double v : smooth_joint(run.joint[axis], run.sample_hz).rate) {
+      r.positive = std::max(r.positive, v);
+      r.negative = std::max(r.negative, -v);
+    }
+  }
+  return r;
+}
+
+// The range of a speed limit in one direction: not below what the joint was seen to reach
+// (0.9 of it, for the smoothing's and the encoder's error), up to several times that (beyond
+// which a limit never acts on such runs), joint units per second.
+constexpr double kLimitBelowObserved = 0.9;
+constexpr double kLimitAboveObserved = 4.0;
+
+// The amplifier voltage limit of a servo at which the joint's saturated speed is `speed` (joint
+// units per s, positive or negative): Km (V + Vb -+ Vdz) / N per joint unit, solved for V.
+double saturation_voltage(const ServoParams& p, double joint_per_servo_rad, double speed) {
+  const double motor_speed = speed * p.gear_ratio / joint_per_servo_rad;
+  const double v_m = motor_speed / p.km_rad_per_V_s;
+  return v_m + (speed > 0.0 ? p.v_deadzone_V : -p.v_deadzone_V) - p.v_bias_V;
 }
 
 double shortest_cable_m(const std::vector<MeasuredRun>& runs) {
@@ -37,8 +63,8 @@ double shortest_cable_m(const std::vector<MeasuredRun>& runs) {
 }
 
 // Actuator candidates of one commanded axis.
-void add_axis_candidates(const CraneModel& nominal, Axis axis, const CommandedRange& cmd,
-                         std::vector<EffectCandidate>& out) {
+void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& cmd,
+                         const RateRange& seen, std::vector<EffectCandidate>& out) {
   const bool servo = nominal.actuators.model == ActuatorModel::servo;
   const ServoParams& p = nominal.actuators.of(axis);
   const bool hoist = axis == Axis::hoist;
@@ -46,25 +72,33 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const CommandedRa
     out.push_back(EffectCandidate{e, axis, std::move(params)});
   };
 
+  // Speed limits from the data, not from the nominal model (which may have none): between what
+  // the joint reached and several times that, per commanded direction.
   std::vector<EffectParam> saturation;
+  const double lo_pos = kLimitBelowObserved * seen.positive, hi_pos = kLimitAboveObserved * seen.positive;
+  const double lo_neg = kLimitBelowObserved * seen.negative, hi_neg = kLimitAboveObserved * seen.negative;
   if (servo) {
-    if (cmd.positive > 0.0) {
-      saturation.push_back({"v_max", ParamUnit::volt, 0.3 * p.v_max_V, 1.3 * p.v_max_V, true});
+    const double per_rad = hoist ? nominal.geometry.drum_radius_m : 1.0;
+    if (cmd.positive > 0.0 && seen.positive > 0.0) {
+      saturation.push_back({"v_max", ParamUnit::volt, saturation_voltage(p, per_rad, lo_pos),
+                            saturation_voltage(p, per_rad, hi_pos), true});
     }
-    if (cmd.negative > 0.0) {
-      saturation.push_back({"v_min", ParamUnit::volt, 1.3 * p.v_min_V, 0.3 * p.v_min_V, true});
+    if (cmd.negative > 0.0 && seen.negative > 0.0) {
+      saturation.push_back({"v_min", ParamUnit::volt, saturation_voltage(p, per_rad, -hi_neg),
+                            saturation_voltage(p, per_rad, -lo_neg), true});
     }
   } else {
-    if (cmd.positive > 0.0) {
-      saturation.push_back(
-          {"rate_max", ParamUnit::joint_rate, 0.2 * cmd.positive, 1.05 * cmd.positive, true});
+    // Ideal actuators: a limit above the peak command never acts.
+    if (cmd.positive > 0.0 && seen.positive > 0.0) {
+      saturation.push_back({"rate_max", ParamUnit::joint_rate, lo_pos,
+                            std::max(1.05 * cmd.positive, 1.5 * seen.positive), true});
     }
-    if (cmd.negative > 0.0) {
-      saturation.push_back(
-          {"rate_min", ParamUnit::joint_rate, -1.05 * cmd.negative, -0.2 * cmd.negative, true});
+    if (cmd.negative > 0.0 && seen.negative > 0.0) {
+      saturation.push_back({"rate_min", ParamUnit::joint_rate,
+                            -std::max(1.05 * cmd.negative, 1.5 * seen.negative), -lo_neg, true});
     }
   }
-  add(EffectId::speed_saturation, std::move(saturation));
+  if (!saturation.empty()) add(EffectId::speed_saturation, std::move(saturation));
 
   if (servo) {
     add(EffectId::dead_zone, {{"v_deadzone", ParamUnit::volt, 0.0, std::max(1.5, 4.0 * p.v_deadzone_V)}});
@@ -161,8 +195,10 @@ std::vector<EffectCandidate> effect_candidates(const CraneModel& nominal,
                                                const std::vector<MeasuredRun>& runs) {
   std::vector<EffectCandidate> out;
   for (int a = 0; a < kAxisCount; ++a) {
-    const CommandedRange cmd = commanded_range(runs, a);
-    if (cmd.peak() > 0.0) add_axis_candidates(nominal, static_cast<Axis>(a), cmd, out);
+    const RateRange cmd = commanded_range(runs, a);
+    if (cmd.peak() > 0.0) {
+      add_axis_candidates(nominal, static_cast<Axis>(a), cmd, observed_range(runs, a), out);
+    }
   }
   const double cable = shortest_cable_m(runs);
   out.push_back({EffectId::cable_length,

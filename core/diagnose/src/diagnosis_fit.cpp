@@ -29,12 +29,13 @@ std::vector<double> to_box(const EffectCandidate& c, const std::vector<double>& 
   return x;
 }
 
-// Deterministic starts: five levels for one parameter, three per parameter for more (limits
-// get a finer scan after the grid).
+// Deterministic starts: six levels for one parameter, four per parameter for more (limits get a
+// finer scan after the grid). The lower end is a level: there a delay, a lag or a dead-zone is
+// absent, and a parameter the runs show none of belongs there.
 std::vector<std::vector<double>> start_grid(std::size_t n) {
   std::vector<std::vector<double>> out;
-  const std::vector<double> levels = n == 1 ? std::vector<double>{0.05, 0.275, 0.5, 0.725, 0.95}
-                                            : std::vector<double>{0.2, 0.5, 0.8};
+  const std::vector<double> levels = n == 1 ? std::vector<double>{0.0, 0.05, 0.275, 0.5, 0.725, 0.95}
+                                            : std::vector<double>{0.0, 0.2, 0.5, 0.8};
   std::vector<std::size_t> idx(n, 0);
   while (true) {
     std::vector<double> p(n);
@@ -139,6 +140,14 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
     step = 0.1;
   }
 
+  EffectFit fit;
+  if (evaluations <= 0) {
+    // No polish: the best start (or the warm start itself).
+    fit.values = to_values(c, x0.data());
+    fit.loss = cost(x0.data());
+    fit.status = "START_GRID";
+    return fit;
+  }
   LocalSearch search;
   search.algorithm = NLOPT_LN_BOBYQA;
   search.max_evaluations = evaluations;
@@ -146,8 +155,6 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
   search.xtol_rel = 1e-4;
   search.ftol_rel = 1e-6;
   const LocalOutcome outcome = minimize_in_unit_box(search, x0, cost, [] { return false; });
-
-  EffectFit fit;
   fit.values = to_values(c, outcome.x.data());
   fit.loss = outcome.cost;
   fit.status = nlopt_status_text(outcome.status);

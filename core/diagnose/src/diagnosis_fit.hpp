@@ -34,7 +34,7 @@ struct EffectFit {
 
 // Fits the candidate on top of `base` over the runs `use`. Without a warm start: a start grid in
 // the parameter box (plus the base model's own values where inside), then a local polish of the
-// best point; with one: a short polish from it.
+// best point; with one: a polish from it. With evaluations <= 0 no polish: the best start.
 EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const EffectCandidate& c,
                      const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
                      int evaluations);

@@ -26,7 +26,6 @@ void append_move(double t0, const BangCoastBang& b, std::vector<double>& t, std:
 std::vector<SyntheticManeuver> synthetic_maneuvers(const SyntheticSpec& spec) {
   std::mt19937 rng(spec.seed);
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  auto sign = [&] { return uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0; };
   std::vector<SyntheticManeuver> out;
   for (int i = 0; i < spec.runs; ++i) {
     SyntheticManeuver m;
@@ -41,17 +40,23 @@ std::vector<SyntheticManeuver> synthetic_maneuvers(const SyntheticSpec& spec) {
                         : a == 1 ? deg_to_rad(uniform(6.0, 15.0))
                                  : uniform(0.1, 0.2);
       const double tf = a == 0 ? uniform(2.8, 4.5) : uniform(2.5, 4.0);
-      BangCoastBang b{uniform(0.15, 0.35) * tf, uniform(0.15, 0.35) * tf, tf, sign() * dist};
+      // Each axis moves either way in half the runs (two in a row each way, the axes staggered):
+      // leaving any one run out, the others still show both directions.
+      const double direction = (i / 2 + a) % 2 == 0 ? 1.0 : -1.0;
+      BangCoastBang b{uniform(0.15, 0.35) * tf, uniform(0.15, 0.35) * tf, tf, direction * dist};
       std::vector<double> t, r;
       const double t0 = uniform(0.0, 0.5);
       append_move(t0, b, t, r);
       double axis_end = t0 + tf;
       if (reversal) {
-        // Part of the way back after a pause: a reversal of the drive.
-        BangCoastBang back{0.3 * tf, 0.3 * tf, tf, -uniform(0.3, 0.6) * b.distance};
+        // Most of the way back after a pause, about as fast: a reversal of the drive that shows
+        // the other direction's limits too.
+        const double back_distance = -uniform(0.6, 0.9) * b.distance;
+        const double tf_back = std::abs(back_distance / b.peak_rate()) / 0.7 * uniform(0.9, 1.1);
+        BangCoastBang back{0.3 * tf_back, 0.3 * tf_back, tf_back, back_distance};
         const double t1 = axis_end + uniform(0.5, 1.5);
         append_move(t1, back, t, r);
-        axis_end = t1 + tf;
+        axis_end = t1 + tf_back;
       }
       profile[a] = RateProfile(t, r);
       end_s = std::max(end_s, axis_end);

@@ -1,6 +1,6 @@
 // Measured runs for the diagnosis tests, made by the independent engine (tests/independent_crane),
 // never by the simulator the diagnosis predicts with: seeded random bang-coast-bang maneuvers
-// (some with a reversal), flown on a "true" crane and logged as a real crane's logs would be
+// (every second one back most of the way at about the same speed), flown on a "true" crane and logged as a real crane's logs would be
 // (noise, encoder quantization, sample-time jitter, skew between channels).
 #pragma once
 

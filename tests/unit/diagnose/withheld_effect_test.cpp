@@ -1,11 +1,11 @@
-// Withheld-effect validation: runs generated with one library effect on (seeded random
-// parameters, several maneuvers with and without reversals, 0.02 deg swing noise, 0.01 deg
-// encoder quantization), diagnosed against the nominal model that lacks it. The right effect must
-// rank first, `where` must name its stage (and axis), the fit must recover its parameters and the
-// held-out error must shrink by at least 80 %. The full sweep with more trials is
-// scripts/confusion_matrix.sh.
+// Withheld-effect validation: runs of the independent engine with one library effect on (seeded
+// random parameters, several maneuvers each way, the engine's logger), diagnosed against the
+// nominal model that lacks it. The right effect must rank first, `where` must name its stage (and
+// axis), the fit must recover its parameters and the held-out error above what even the true
+// model misses must shrink by at least 80 %. The full sweep is scripts/confusion_matrix.sh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "swingfree/diagnose/diagnosis.hpp"
@@ -24,7 +24,15 @@ std::string param_list(const CandidateScore& s) {
   return out;
 }
 
-void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r) {
+// Shrink (%) of the held-out error above what even the true model misses (the noise and the
+// logger's late reading, `floor`): the part of the gap a diagnosis can remove.
+double removable_shrink_pct(const DiagnosisReport& r, double floor) {
+  auto above = [&](double rms) { return std::sqrt(std::max(0.0, rms * rms - floor * floor)); };
+  return 100.0 * (1.0 - above(r.heldout_rms_after_rad) / above(r.heldout_rms_before_rad));
+}
+
+void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r,
+                      const std::vector<MeasuredRun>& runs, const testing::SyntheticSpec& spec) {
   ASSERT_FALSE(r.selected.empty()) << "no effect found";
   const CandidateScore& top = r.selected.front();
   EXPECT_EQ(top.candidate.effect, w.effect) << top.candidate.label();
@@ -47,7 +55,9 @@ void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r
           << top.candidate.params[i].name << param_list(top);
     }
   }
-  EXPECT_GE(r.heldout_shrink_pct, 80.0);
+  EXPECT_GE(removable_shrink_pct(r, testing::logger_floor(runs, spec.sensor).pooled_rad), 80.0)
+      << "held-out " << rad_to_deg(r.heldout_rms_before_rad) << " -> "
+      << rad_to_deg(r.heldout_rms_after_rad) << " deg";
   EXPECT_GE(top.confidence, 0.5);
 }
 
@@ -61,9 +71,10 @@ TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = 200u + static_cast<unsigned>(GetParam());
-  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(w.truth, spec));
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
   EXPECT_TRUE(r.significant_gap);
-  expect_recovered(w, r);
+  expect_recovered(w, r, runs, spec);
 }
 
 INSTANTIATE_TEST_SUITE_P(Library, WithheldEffect, ::testing::Range(0, kEffectCount),
@@ -80,8 +91,9 @@ TEST(WithheldEffectOnIdealActuators, SaturationIsTheDriveChainsRateLimit) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = 21;
-  const DiagnosisReport r = diagnose(nominal, testing::synthetic_runs(w.truth, spec));
-  expect_recovered(w, r);
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
+  expect_recovered(w, r, runs, spec);
 }
 
 TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
@@ -110,8 +122,9 @@ TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
 }
 
 TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
-  // Saturation fitted alone absorbs part of a delay on the same axis; selecting the delay re-fits
-  // both, and no third effect is needed to mop up the bias.
+  // Saturation fitted alone absorbs part of a delay on the same axis and explains little of the
+  // full chain by itself: it is kept on trial, the delay confirms it and re-fits both, and no third
+  // effect is needed to mop up the bias.
   const CraneModel nominal = paper_servo_model();
   CraneModel truth = nominal;
   truth.effects.of(Axis::slew).transport_delay_s = 0.15;
@@ -125,11 +138,12 @@ TEST(ForwardSelection, RefitsTwoEffectsOfOneAxisTogether) {
   ASSERT_EQ(r.selected.size(), 2u);
   EXPECT_EQ(r.selected[0].candidate.label(), "speed_saturation(slew)");
   EXPECT_EQ(r.selected[1].candidate.label(), "transport_delay(slew)");
-  EXPECT_NEAR(r.selected[0].values[0], 6.5, 0.2);  // v_max, re-fitted with the delay
-  // These runs' negative moves never drive the amplifier to -6.5 V: v_min is flagged, not faked.
+  // Both limits, re-fitted with the delay: the runs drive the slew both ways into saturation.
   ASSERT_EQ(r.selected[0].identified.size(), 2u);
   EXPECT_TRUE(r.selected[0].identified[0]);
-  EXPECT_FALSE(r.selected[0].identified[1]);
+  EXPECT_TRUE(r.selected[0].identified[1]);
+  EXPECT_NEAR(r.selected[0].values[0], 6.5, 0.2);
+  EXPECT_NEAR(r.selected[0].values[1], -6.5, 0.2);
   EXPECT_NEAR(r.selected[1].values[0], 0.15, 0.01);
   EXPECT_NEAR(r.calibrated_model.actuators.of(Axis::slew).v_max_V, 6.5, 0.2);
   // Down to 1.5 times what even the true model misses (noise and the logger's timing).

@@ -23,6 +23,10 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
   AxisEffects& chain = w.truth.effects.of(axis);
   Effects& fx = w.truth.effects;
   const bool is_servo = nominal.actuators.model == ActuatorModel::servo;
+  // Drive-chain rates and lost motion per degree of slew or luff: the hoist pays out about
+  // 0.004 m/s where the boom turns 1 deg/s in these maneuvers (0.1-0.2 m against 25-45 deg).
+  const double unit = axis == Axis::hoist ? 0.004 : deg_to_rad(1.0);
+  const double play = axis == Axis::hoist ? 0.0025 : deg_to_rad(1.0);
   auto set = [&](const std::string& name, double& field, double value, double tolerance) {
     field = value;
     w.values[name] = {value, tolerance};
@@ -33,22 +37,22 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
         set("v_max", servo.v_max_V, uniform(5.0, 7.5), 0.3);
         set("v_min", servo.v_min_V, -uniform(5.0, 7.5), 0.3);
       } else {
-        set("rate_max", chain.rate_max, deg_to_rad(uniform(6.0, 9.0)), deg_to_rad(0.3));
-        set("rate_min", chain.rate_min, -deg_to_rad(uniform(6.0, 9.0)), deg_to_rad(0.3));
+        set("rate_max", chain.rate_max, unit * uniform(6.0, 9.0), unit * 0.3);
+        set("rate_min", chain.rate_min, -unit * uniform(6.0, 9.0), unit * 0.3);
       }
       break;
     case EffectId::dead_zone:
       if (is_servo) {
         set("v_deadzone", servo.v_deadzone_V, uniform(0.8, 1.4), 0.15);
       } else {
-        set("deadband", chain.deadband, deg_to_rad(uniform(0.5, 1.5)), deg_to_rad(0.15));
+        set("deadband", chain.deadband, unit * uniform(0.5, 1.5), unit * 0.15);
       }
       break;
     case EffectId::amplifier_bias:
       if (is_servo) {
         set("v_bias", servo.v_bias_V, servo.v_bias_V + sign() * uniform(0.4, 0.9), 0.1);
       } else {
-        set("rate_bias", chain.rate_bias, sign() * deg_to_rad(uniform(0.3, 0.8)), deg_to_rad(0.05));
+        set("rate_bias", chain.rate_bias, sign() * unit * uniform(0.3, 0.8), unit * 0.05);
       }
       break;
     case EffectId::motor_lag:
@@ -66,7 +70,7 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
       set("coulomb_friction", chain.coulomb_friction_V, uniform(0.5, 1.2), 0.15);
       break;
     case EffectId::backlash:
-      set("backlash", chain.backlash, deg_to_rad(uniform(0.8, 2.0)), deg_to_rad(0.2));
+      set("backlash", chain.backlash, play * uniform(0.8, 2.0), play * 0.2);
       break;
     case EffectId::gear_ratio:
       set("scale", chain.scale, 1.0 + sign() * uniform(0.04, 0.1), 0.01);

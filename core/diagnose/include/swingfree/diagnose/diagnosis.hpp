@@ -2,14 +2,15 @@
 // measured runs lies, which unmodelled effect causes it, and how far it shrinks on runs not used
 // to fit it.
 //
-// Steps: (1) stage analysis of the nominal model (diagnosis_stages.hpp); (2) every candidate of
-// the effect library is fitted on all runs against the stage it acts on (actuator candidates on
-// the joint rates, payload and sensor candidates on the swing replayed from the measured joints)
-// and screened by the share of the gap it removes there; (3) the best screened candidates are
-// re-fitted per fold, ranked by the share they remove on the held-out runs and scored there on
-// the full chain (commands -> swing); (4) forward selection
-// keeps the best candidate while it shrinks the held-out error significantly, and repeats from
-// the model that includes it while a gap above the noise remains, up to max_effects.
+// Steps: (1) stage analysis of the nominal model (diagnosis_stages.hpp); (2) forward selection on
+// several tracks: the verdict's on every run and one per fold on the fold's training runs alone.
+// Each track screens the effect library on its runs, every candidate fitted against the stage it
+// acts on (actuator candidates on the joint rates, payload and sensor candidates on the swing
+// replayed from the measured joints) and scored by the share of the gap it removes there; (3) the
+// folds' choices predict their held-out runs on the full chain (commands -> swing), which is the
+// held-out figure: no fit behind it saw the run; (4) the verdict's choice is kept while that
+// figure shrinks significantly, up to max_effects; (5) what the selected effects leave is
+// "unexplained" when it is large or a fit sits on its bounds.
 #pragma once
 
 #include <cstddef>
@@ -30,11 +31,11 @@ struct DiagnosisOptions {
   // Indices of the runs held out for scoring; empty: leave-one-run-out over every run.
   std::vector<std::size_t> holdout{};
   int max_effects{3};            // forward selection stops after this many effects
-  int screened_per_round{3};     // candidates per round that get held-out scoring
-  int fit_evaluations{25};   // NLopt evaluations of a first fit on all runs (after its start grid)
-  // Evaluations of a warm-started re-fit: per fold from the all-runs fit, and in later rounds
-  // from the first round's fit.
-  int fold_evaluations{12};
+  // Candidates per round that get a full fit on each track, and held-out figures of their own
+  // (the verdict's best).
+  int screened_per_round{3};
+  int fit_evaluations{25};   // NLopt evaluations of a full fit (from its quick fit)
+  int quick_evaluations{8};  // ... of a quick fit (from its start grid), every candidate
   // An effect is kept only when it shrinks the held-out RMS by at least this much (%) and the gap
   // above the sensor noise by at least min_excess_shrink_pct.
   double min_shrink_pct{10.0};
@@ -44,6 +45,11 @@ struct DiagnosisOptions {
   // integration (another simulator of the same model) from being named as an effect.
   double min_gap_noise_factor{1.0};
   double min_gap_rad{deg_to_rad(0.03)};
+  // The verdict is "unexplained" when the selected effects leave at least this share (%) of the
+  // gap above the noise, when none is selected although the gap is significant, or when a fitted
+  // parameter the runs pin down sits on its bound: the library's nearest effect is then not the
+  // cause.
+  double max_unexplained_pct{30.0};
 };
 
 // A candidate scored in one round of forward selection.
@@ -59,16 +65,20 @@ struct CandidateScore {
   double insample_gap_removed_pct{0.0};
   double heldout_gap_removed_pct{0.0};
   double heldout_rms_before_rad{0.0};  // held-out full-chain swing RMS of the round's base model
-  double heldout_rms_after_rad{0.0};   // ... with this candidate added (fitted without the run)
+  // ... with this candidate added, fitted per fold without the fold's held-out runs. For a selected
+  // effect: with each fold's own choice of its round (the procedure's held-out figure).
+  double heldout_rms_after_rad{0.0};
   double shrink_pct{0.0};              // 100 (1 - after / before)
-  // Share of held-out runs on which this candidate predicts best among the round's scored ones.
+  // Candidates: share of held-out runs on which this one predicts best among the round's scored
+  // ones. Selected effects: share of the folds whose own screening chose the same effect.
   double confidence{0.0};
   // What selecting the candidate adds to the model: the candidate fitted jointly with the effects
   // selected earlier in its stage group (the same axis' actuator, or payload + sensor), which are
   // re-fitted with it; params of the earlier effects first. Just the candidate when there are none.
+  // `values` and the in-sample figures are of the verdict's track (every run).
   EffectCandidate group{};
   std::vector<double> group_values;
-  bool heldout_scored{false};  // false: screened out before held-out scoring
+  bool heldout_scored{false};  // false: not among the best screened, no held-out figure
   bool significant{false};     // passes the options' significance thresholds
   std::string fit_status;      // NLopt's stopping reason of the all-runs fit
 };
@@ -89,6 +99,10 @@ struct DiagnosisReport {
   // Share (%) of the gap above the noise that the selected effects leave unexplained.
   double unexplained_pct{0.0};
   bool significant_gap{false};
+  // The gap is not (fully) explained by the library (DiagnosisOptions::max_unexplained_pct);
+  // unexplained_where is the largest cell of what remains with the selected effects.
+  bool unexplained{false};
+  GapCell unexplained_where{};
 };
 
 // Called with a short description of the step and the fraction done; return false to cancel
