@@ -2,6 +2,7 @@
 // effect library in the model JSON, and the report JSON.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "../api/expect_input_error.hpp"
@@ -23,7 +24,19 @@ std::string run_log_text(const CraneModel& model, unsigned seed) {
   const testing::SyntheticManeuver m = testing::synthetic_maneuvers(spec).front();
   SimulationOptions options;
   options.duration_s = m.duration_s;
-  const RunLog log = simulate_run(model, m.commands, m.start, options);
+  // The commands as the log records them (read at the rows, linear between), so that the run
+  // simulated again from its log is the run that was logged.
+  JointCommands logged;
+  const int rows = static_cast<int>(std::floor(m.duration_s * options.sample_hz + 1e-9)) + 1;
+  for (int a = 0; a < kAxisCount; ++a) {
+    std::vector<double> t, r;
+    for (int k = 0; k < rows; ++k) {
+      t.push_back(k / options.sample_hz);
+      r.push_back(m.commands.axis[a].rate_at(t.back()));
+    }
+    logged.axis[a] = RateProfile(t, r);
+  }
+  const RunLog log = simulate_run(model, logged, m.start, options);
   std::ostringstream out;
   api::write_run_log_csv(out, log.samples);
   return out.str();
