@@ -39,29 +39,32 @@ case $scenario in
     grep -q '"mode": "explicit"' report.json || fail "holdout mode"
     # The calibrated model is the nominal one plus the slew's delay, fitted to the truth's 0.2 s.
     # The runs are noise-free and from the same simulator, so the fit's loss vanishes at 0.2 s
-    # and is smooth around it: the polish lands far inside its stopping rule (measured error
-    # 7e-10 s).
+    # and is smooth around it: the polish lands far inside its stopping rule (within 1e-8 s).
     [[ "$(jq -c '[.effects | paths(numbers) | join(".")]' calibrated.json)" \
         == '["drive.slew.transport_delay"]' ]] || fail "calibrated effects: $(jq -c .effects calibrated.json)"
     delay=$(jq '.effects.drive.slew.transport_delay' calibrated.json)
     near "$delay" 0.2 1e-8 || fail "calibrated transport_delay $delay, truth 0.2"
     grep -q "<svg" report.html || fail "html has no plot"
     # The calibrated model simulates the held-out run like the truth: every row, every column.
-    # The CSVs print 9 significant digits, so two roundings differ by up to one unit of the
-    # ninth digit, and the fitted delay's 7e-10 s moves the joints and swing by ~1e-8 deg
-    # (measured: slew 1e-7 of 58.7 deg, swing 2e-8 of 7.7 deg): allowed, five units of the ninth
-    # digit of each column's largest value.
+    # Two things separate them: the CSVs' 9 significant digits (allowed: five units of the ninth
+    # digit of each column's largest value), and the fitted delay's error, up to the 1e-8 s
+    # asserted above, which moves a joint or swing column by at most its fastest rate times that
+    # (allowed too).
     "$swingfree" simulate --model calibrated.json --bcb bcb2.json --start=20,45,1.0 --out again.csv
     [[ $(wc -l < again.csv) == $(wc -l < run2.csv) ]] || fail "calibrated run has another length"
-    paste -d, run2.csv again.csv | awk -F, '
+    paste -d, run2.csv again.csv | awk -F, -v delay_tol_s=1e-8 '
       NR == 1 { for (i = 1; i <= 9; i++) name[i] = $i; next }
       { for (i = 1; i <= 9; i++) {
           d = $i - $(i + 9); if (d < 0) d = -d; if (d > diff[i]) diff[i] = d
-          v = $i < 0 ? -$i : $i; if (v > big[i]) big[i] = v } }
+          v = $i < 0 ? -$i : $i; if (v > big[i]) big[i] = v
+          if (NR > 2 && $1 > last[1]) {
+            r = ($i - last[i]) / ($1 - last[1]); if (r < 0) r = -r; if (r > rate[i]) rate[i] = r } }
+        for (i = 1; i <= 9; i++) last[i] = $i }
       END { bad = 0
             for (i = 1; i <= 9; i++) {
-              tol = big[i] > 0 ? 5 * 10 ^ (int(log(big[i]) / log(10) + 100) - 100 - 8) : 0
-              printf "%s: max difference %.3g (largest value %.3g, allowed %.3g)\n", name[i], diff[i], big[i], tol
+              digits = big[i] > 0 ? 5 * 10 ^ (int(log(big[i]) / log(10) + 100) - 100 - 8) : 0
+              tol = digits + (i >= 5 ? rate[i] * delay_tol_s : 0)
+              printf "%s: max difference %.3g (largest value %.3g, fastest rate %.3g/s, allowed %.3g)\n", name[i], diff[i], big[i], rate[i], tol
               if (diff[i] > tol) bad = 1 }
             exit bad }' || fail "calibrated run differs from the truth"
     ;;

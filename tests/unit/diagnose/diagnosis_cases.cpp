@@ -37,6 +37,11 @@ DiagnosisCase library_case(CaseKind kind, const CraneModel& nominal,
   }
   c.truth.model = truth;
   c.spec = spec_for(seed, runs, hoist);
+  for (const ExpectedEffect& e : effects) {
+    if (!e.axis) continue;
+    double& peak = c.spec.min_peak_rate[static_cast<int>(*e.axis)];
+    peak = std::max(peak, revealing_peak_rate(e.effect, *e.axis, nominal));
+  }
   return c;
 }
 

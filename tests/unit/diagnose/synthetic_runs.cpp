@@ -1,5 +1,6 @@
 #include "synthetic_runs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -39,11 +40,16 @@ std::vector<SyntheticManeuver> synthetic_maneuvers(const SyntheticSpec& spec) {
       const double dist = a == 0 ? deg_to_rad(uniform(25.0, 45.0))
                         : a == 1 ? deg_to_rad(uniform(6.0, 15.0))
                                  : uniform(0.1, 0.2);
-      const double tf = a == 0 ? uniform(2.8, 4.5) : uniform(2.5, 4.0);
+      double tf = a == 0 ? uniform(2.8, 4.5) : uniform(2.5, 4.0);
       // Each axis moves either way in half the runs (two in a row each way, the axes staggered):
       // leaving any one run out, the others still show both directions.
       const double direction = (i / 2 + a) % 2 == 0 ? 1.0 : -1.0;
-      BangCoastBang b{uniform(0.15, 0.35) * tf, uniform(0.15, 0.35) * tf, tf, direction * dist};
+      const double accel_share = uniform(0.15, 0.35), decel_share = uniform(0.15, 0.35);
+      // Peak rate dist / (tf (1 - (accel + decel) / 2)): a move below the spec's lowest peak is
+      // shortened to reach it.
+      const double coast_share = 1.0 - 0.5 * (accel_share + decel_share);
+      if (spec.min_peak_rate[a] > 0.0) tf = std::min(tf, dist / (spec.min_peak_rate[a] * coast_share));
+      BangCoastBang b{accel_share * tf, decel_share * tf, tf, direction * dist};
       std::vector<double> t, r;
       const double t0 = uniform(0.0, 0.5);
       append_move(t0, b, t, r);

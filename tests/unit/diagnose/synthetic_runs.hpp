@@ -22,6 +22,10 @@ struct SyntheticSpec {
   double residual_s{4.0};  // logged time after the last command
   bool move_luff{true};
   bool move_hoist{false};
+  // Per axis (joint units per s; 0: none): the lowest peak command of its moves. A move drawn
+  // slower is flown faster (same distance, shorter) so that, e.g., a servo axis saturates: an
+  // amplifier bias shows only there, elsewhere the servo's position loop takes it out.
+  std::array<double, kAxisCount> min_peak_rate{};
 };
 
 // The maneuvers of a spec: the operator's commands (bang-coast-bang knots), starts and how long

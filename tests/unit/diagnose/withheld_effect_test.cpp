@@ -71,6 +71,10 @@ TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = 200u + static_cast<unsigned>(GetParam());
+  // A servo's amplifier bias shows only while its amplifier saturates (below that the slew follows
+  // its command within 0.01 deg): every run of its case drives the slew past that, so that every
+  // fold sees the bias.
+  spec.min_peak_rate[static_cast<int>(Axis::slew)] = testing::revealing_peak_rate(effect, Axis::slew, nominal);
   const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
   const DiagnosisReport r = diagnose(nominal, runs);
   EXPECT_TRUE(r.significant_gap);

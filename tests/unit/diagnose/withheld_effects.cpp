@@ -1,14 +1,34 @@
 #include "withheld_effects.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "swingfree/sim/units.hpp"
 
 namespace swingfree::testing {
 
+namespace {
+
+// The servo amplifier bias withhold adds to the nominal's, either sign (V).
+constexpr double kBiasShiftMinV = 0.4;
+constexpr double kBiasShiftMaxV = 0.9;
+
+}  // namespace
+
 bool applicable(EffectId effect, const CraneModel& nominal) {
   return effect != EffectId::coulomb_friction ||
          nominal.actuators.model == ActuatorModel::servo;
+}
+
+double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal) {
+  if (effect != EffectId::amplifier_bias || nominal.actuators.model != ActuatorModel::servo) return 0.0;
+  // Saturated joint speed Km (V + Vb -+ Vdz) / N per direction (docs/physics.md), joint units.
+  const ServoParams& p = nominal.actuators.of(axis);
+  const double per_volt =
+      p.km_rad_per_V_s / p.gear_ratio * (axis == Axis::hoist ? nominal.geometry.drum_radius_m : 1.0);
+  const double up = per_volt * (p.v_max_V + p.v_bias_V - p.v_deadzone_V);
+  const double down = -per_volt * (p.v_min_V + p.v_bias_V + p.v_deadzone_V);
+  return 1.1 * (std::max(up, down) + per_volt * kBiasShiftMaxV);
 }
 
 // Longer than most: one switch case per library effect, a table of ranges best read in one piece.
@@ -50,7 +70,7 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
       break;
     case EffectId::amplifier_bias:
       if (is_servo) {
-        set("v_bias", servo.v_bias_V, servo.v_bias_V + sign() * uniform(0.4, 0.9), 0.1);
+        set("v_bias", servo.v_bias_V, servo.v_bias_V + sign() * uniform(kBiasShiftMinV, kBiasShiftMaxV), 0.1);
       } else {
         set("rate_bias", chain.rate_bias, sign() * unit * uniform(0.3, 0.8), unit * 0.05);
       }

@@ -31,4 +31,10 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
 // Whether an effect exists for the nominal model (coulomb friction needs a servo).
 bool applicable(EffectId effect, const CraneModel& nominal);
 
+// The lowest peak command (joint units per s; 0: any) of runs that can show `effect` on `axis`
+// of the nominal model. A servo's amplifier bias shows only while its amplifier saturates: below
+// that the position loop takes it out. Its runs drive the axis 10 % past the servo's saturated
+// speed with the largest bias withhold draws.
+double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal);
+
 }  // namespace swingfree::testing
