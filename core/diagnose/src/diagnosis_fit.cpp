@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "swingfree/sim/nlopt_local.hpp"
 
@@ -9,8 +11,11 @@ namespace swingfree::detail {
 
 namespace {
 
-// Intervals of the fine scan of a limit parameter over its box.
+// The scan of a limit parameter over its box: a coarse pass of kLimitCoarseSteps intervals, then
+// the fine grid of kLimitScanSteps intervals one coarse interval either side of the coarse best
+// (the loss is flat beyond the value the runs reach and its minimum sits at the kink next to it).
 constexpr int kLimitScanSteps = 40;
+constexpr int kLimitCoarseSteps = 10;
 
 std::vector<double> to_values(const EffectCandidate& c, const double* x) {
   std::vector<double> v(c.params.size());
@@ -65,45 +70,92 @@ DiagnosisData make_diagnosis_data(const std::vector<MeasuredRun>& runs) {
   return d;
 }
 
+namespace {
+
+// A model's stage error on run i (see stage_loss). sse HUGE_VAL when the model diverges.
+RunLoss run_stage_loss(const DiagnosisData& data, const CraneModel& model, const EffectCandidate& c,
+                       std::size_t i) {
+  const MeasuredRun& run = (*data.runs)[i];
+  RunLoss out;
+  if (c.axis) {
+    const int a = static_cast<int>(*c.axis);
+    const RunSignals s = simulate_signals(model, run);
+    if (!s.completed) return {HUGE_VAL, run.size()};
+    const SmoothedSignal rate = smooth_joint(s.joint[a], run.sample_hz);
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      const double d = rate.rate[k] - data.motion[i].rate[a][k];
+      out.sse += d * d;
+    }
+    out.count = run.size();
+  } else {
+    const RunSignals s = replay_signals(model, data.motion[i].path);
+    if (!s.completed) return {HUGE_VAL, 2 * run.size()};
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      const double d1 = s.swing_tangential_rad[k] - run.swing_tangential_rad[k];
+      const double d2 = s.swing_radial_rad[k] - run.swing_radial_rad[k];
+      out.sse += d1 * d1 + d2 * d2;
+    }
+    out.count = 2 * run.size();
+  }
+  return out;
+}
+
+double mean_loss(double sse, std::size_t n) { return n == 0 ? 0.0 : sse / n; }
+
+}  // namespace
+
 double stage_loss(const DiagnosisData& data, const CraneModel& model, const EffectCandidate& c,
                   const std::vector<std::size_t>& use) {
   double sse = 0.0;
   std::size_t n = 0;
   for (std::size_t i : use) {
-    const MeasuredRun& run = (*data.runs)[i];
-    if (c.axis) {
-      const int a = static_cast<int>(*c.axis);
-      const RunSignals s = simulate_signals(model, run);
-      if (!s.completed) return HUGE_VAL;
-      const SmoothedSignal rate = smooth_joint(s.joint[a], run.sample_hz);
-      for (std::size_t k = 0; k < run.size(); ++k) {
-        const double d = rate.rate[k] - data.motion[i].rate[a][k];
-        sse += d * d;
-      }
-      n += run.size();
-    } else {
-      const RunSignals s = replay_signals(model, data.motion[i].path);
-      if (!s.completed) return HUGE_VAL;
-      for (std::size_t k = 0; k < run.size(); ++k) {
-        const double d1 = s.swing_tangential_rad[k] - run.swing_tangential_rad[k];
-        const double d2 = s.swing_radial_rad[k] - run.swing_radial_rad[k];
-        sse += d1 * d1 + d2 * d2;
-      }
-      n += 2 * run.size();
-    }
+    const RunLoss l = run_stage_loss(data, model, c, i);
+    if (!std::isfinite(l.sse)) return HUGE_VAL;
+    sse += l.sse;
+    n += l.count;
   }
-  return n == 0 ? 0.0 : sse / n;
+  return mean_loss(sse, n);
 }
 
-EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const EffectCandidate& c,
-                     const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
-                     int evaluations) {
+std::string effect_key(const EffectCandidate& c, const std::vector<double>& values) {
+  std::string key = c.label();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &values[i], sizeof bits);
+    key += " " + c.params[i].name + "=" + std::to_string(bits);
+  }
+  return key;
+}
+
+EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const std::string& base_key,
+                     const EffectCandidate& c, const std::vector<std::size_t>& use,
+                     const std::vector<double>* warm_start, int evaluations) {
   CraneModel trial = base;
   auto cost = [&](const double* x) {
     const std::vector<double> v = to_values(c, x);
     apply_effect(c, v, trial);
     const double f = stage_loss(data, trial, c, use);
     return std::isfinite(f) ? f : HUGE_VAL;
+  };
+  // The start grid's cost, each run's part simulated once for every track on this base model.
+  auto grid_cost = [&](const double* x) {
+    const std::vector<double> v = to_values(c, x);
+    const std::string key = base_key + " | " + effect_key(c, v) + " | run ";
+    bool applied = false;
+    double sse = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i : use) {
+      auto [it, fresh] = data.grid_losses.try_emplace(key + std::to_string(i));
+      if (fresh) {
+        if (!applied) apply_effect(c, v, trial);
+        applied = true;
+        it->second = run_stage_loss(data, trial, c, i);
+      }
+      if (!std::isfinite(it->second.sse)) return HUGE_VAL;
+      sse += it->second.sse;
+      n += it->second.count;
+    }
+    return mean_loss(sse, n);
   };
 
   // Starting point of the local polish: the warm start, or the best point of the grid.
@@ -118,23 +170,29 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
     if (inside(c, own)) starts.push_back(to_box(c, own));
     double best_cost = HUGE_VAL;
     for (const auto& p : starts) {
-      const double f = cost(p.data());
+      const double f = grid_cost(p.data());
       if (f < best_cost) {
         best_cost = f;
         x0 = p;
       }
     }
-    // Limits: a fine scan of each from the best grid point finds the kink next to the flat.
+    // Limits: a scan of each from the best grid point finds the kink next to the flat.
     for (std::size_t i = 0; i < c.params.size(); ++i) {
       if (!c.params[i].limit) continue;
       std::vector<double> x = x0;
-      for (int k = 0; k <= kLimitScanSteps; ++k) {
+      auto try_at = [&](int k) {
         x[i] = static_cast<double>(k) / kLimitScanSteps;
-        const double f = cost(x.data());
+        const double f = grid_cost(x.data());
         if (f < best_cost) {
           best_cost = f;
           x0 = x;
         }
+      };
+      constexpr int stride = kLimitScanSteps / kLimitCoarseSteps;
+      for (int k = 0; k <= kLimitScanSteps; k += stride) try_at(k);
+      const int centre = static_cast<int>(std::lround(x0[i] * kLimitScanSteps));
+      for (int k = std::max(0, centre - stride + 1); k <= std::min(kLimitScanSteps, centre + stride - 1); ++k) {
+        if (k % stride != 0) try_at(k);
       }
     }
     step = 0.1;
@@ -144,7 +202,7 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const Ef
   if (evaluations <= 0) {
     // No polish: the best start (or the warm start itself).
     fit.values = to_values(c, x0.data());
-    fit.loss = cost(x0.data());
+    fit.loss = grid_cost(x0.data());
     fit.status = "START_GRID";
     return fit;
   }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "swingfree/diagnose/diagnosis_effects.hpp"
@@ -11,10 +12,20 @@
 
 namespace swingfree::detail {
 
+// A model's squared stage error on one run, summed, and the number of terms.
+struct RunLoss {
+  double sse{0.0};
+  std::size_t count{0};
+};
+
 // The runs and what is derived from them once.
 struct DiagnosisData {
   const std::vector<MeasuredRun>* runs{nullptr};
   std::vector<MeasuredMotion> motion;  // smoothed measured joints, per run
+  // Stage losses of start-grid points per run, shared by the tracks: a point of a candidate on
+  // the same base model (the same effects at the same values) is simulated once per run, whatever
+  // tracks' training runs hold that run. Keyed by base model, candidate, values and run.
+  mutable std::unordered_map<std::string, RunLoss> grid_losses;
 };
 
 DiagnosisData make_diagnosis_data(const std::vector<MeasuredRun>& runs);
@@ -35,9 +46,14 @@ struct EffectFit {
 // Fits the candidate on top of `base` over the runs `use`. Without a warm start: a start grid in
 // the parameter box (plus the base model's own values where inside), then a local polish of the
 // best point; with one: a polish from it. With evaluations <= 0 no polish: the best start.
-EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const EffectCandidate& c,
-                     const std::vector<std::size_t>& use, const std::vector<double>* warm_start,
-                     int evaluations);
+// `base_key` names the base model's effects and values (Track::model_key): the start grid's
+// losses are kept per run under it in data.grid_losses.
+EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const std::string& base_key,
+                     const EffectCandidate& c, const std::vector<std::size_t>& use,
+                     const std::vector<double>* warm_start, int evaluations);
+
+// The key of a candidate's values on a base model (exact: the values' bits).
+std::string effect_key(const EffectCandidate& c, const std::vector<double>& values);
 
 // Per parameter of a fit: whether the runs pin it down. A parameter is unidentified when moving
 // it by 5 % of its range either way changes the loss by less than 1 % (e.g. a speed limit the
@@ -48,10 +64,7 @@ std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel&
 
 // Squared full-chain swing error of a model on a run, summed over both channels, and the number
 // of terms (2 per sample). A diverged run counts as an infinite error.
-struct SwingError {
-  double sse{0.0};
-  std::size_t count{0};
-};
+using SwingError = RunLoss;
 SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run);
 
 }  // namespace swingfree::detail

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace swingfree::detail {
 
@@ -31,12 +32,12 @@ const std::vector<double>* first_round_fit(const Track& track, const EffectCandi
 // or wind against its absence.
 EffectFit quick_fit(const DiagnosisData& data, const Track& track, const EffectCandidate& c,
                     const TrackBudget& budget) {
-  const EffectFit grid = fit_effect(data, track.model, c, track.train, nullptr, 0);
+  const EffectFit grid = fit_effect(data, track.model, track.model_key, c, track.train, nullptr, 0);
   const std::vector<double>* warm = first_round_fit(track, c);
   const EffectFit first =
-      warm != nullptr ? fit_effect(data, track.model, c, track.train, warm, 0) : grid;
+      warm != nullptr ? fit_effect(data, track.model, track.model_key, c, track.train, warm, 0) : grid;
   const EffectFit& start = first.loss < grid.loss ? first : grid;
-  return fit_effect(data, track.model, c, track.train, &start.values, budget.quick_evaluations);
+  return fit_effect(data, track.model, track.model_key, c, track.train, &start.values, budget.quick_evaluations);
 }
 
 // A limit the runs do not reach is not evidence of a limit: it keeps the model's own value where
@@ -70,7 +71,7 @@ void fit_group(const DiagnosisData& data, const Track& track, const EffectFit& a
   CraneModel start = track.model;
   apply_effect(s.candidate, alone.values, start);
   const std::vector<double> x0 = effect_values(merged, start);
-  const EffectFit joint = fit_effect(data, track.model, merged, track.train, &x0, evaluations);
+  const EffectFit joint = fit_effect(data, track.model, track.model_key, merged, track.train, &x0, evaluations);
   if (!(joint.loss < alone.loss)) return;
   s.group = merged;
   s.group_values = joint.values;
@@ -96,7 +97,7 @@ CandidateScore scored(const DiagnosisData& data, const Track& track, const Stage
 // Completes a quick fit: polish, joint fit with the stage group, identification, figures.
 CandidateScore complete(const DiagnosisData& data, const Track& track, const StageAnalysis& analysis,
                         const CandidateScore& quick, const TrackBudget& budget) {
-  const EffectFit fit = fit_effect(data, track.model, quick.candidate, track.train, &quick.values,
+  const EffectFit fit = fit_effect(data, track.model, track.model_key, quick.candidate, track.train, &quick.values,
                                    budget.fit_evaluations);
   CandidateScore s = scored(data, track, analysis, quick.candidate, fit);
   s.identified = identified_params(data, track.model, s.candidate, track.train, fit);
@@ -117,6 +118,18 @@ CandidateScore complete(const DiagnosisData& data, const Track& track, const Sta
     n += e.count;
   }
   s.insample_rms_rad = n == 0 ? 0.0 : std::sqrt(sse / n);
+  return s;
+}
+
+// A candidate the screening did not fit (its stage group holds too little of the gap to rank
+// among the best): the track model's own values, no gap removed.
+CandidateScore unfitted(const Track& track, const EffectCandidate& c) {
+  CandidateScore s;
+  s.candidate = c;
+  s.values = effect_values(c, track.model);
+  s.group = c;
+  s.group_values = s.values;
+  s.fit_status = "NOT_FITTED";
   return s;
 }
 
@@ -152,12 +165,31 @@ Track make_track(const DiagnosisData& data, const CraneModel& nominal,
 std::vector<CandidateScore> screen_track(const DiagnosisData& data, const Track& track,
                                          const TrackBudget& budget) {
   const StageAnalysis analysis = analyze_stages(track.model, subset(data, track.train));
+  const std::size_t full = std::min<std::size_t>(track.remaining.size(), std::max(1, budget.full_fits));
+  // A candidate removes at most its stage group's share of the gap. Fitted in order of that
+  // bound, the rest are left unfitted once `full` fits beat their bound: they could not be among
+  // the best `full`, so the screening's choice is the same as with every candidate fitted.
+  std::vector<std::size_t> order(track.remaining.size());
+  std::vector<double> bound(order.size());
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    order[j] = j;
+    bound[j] = removed_pct(group_share(analysis, track.remaining[j]), 1.0, 0.0);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bound[a] > bound[b]; });
   std::vector<CandidateScore> quick;
-  for (const EffectCandidate& c : track.remaining) {
+  std::vector<double> best_removed;  // the best `full` screening scores so far, best first
+  for (std::size_t j : order) {
+    const EffectCandidate& c = track.remaining[j];
+    if (best_removed.size() == full && bound[j] <= best_removed.back()) {
+      quick.push_back(unfitted(track, c));
+      continue;
+    }
     quick.push_back(scored(data, track, analysis, c, quick_fit(data, track, c, budget)));
+    best_removed.push_back(quick.back().insample_gap_removed_pct);
+    std::sort(best_removed.begin(), best_removed.end(), std::greater<>());
+    if (best_removed.size() > full) best_removed.pop_back();
   }
   std::stable_sort(quick.begin(), quick.end(), by_removed);
-  const std::size_t full = std::min<std::size_t>(quick.size(), std::max(1, budget.full_fits));
   std::vector<CandidateScore> out;
   for (std::size_t j = 0; j < full; ++j) out.push_back(complete(data, track, analysis, quick[j], budget));
   std::stable_sort(out.begin(), out.end(), by_removed);
@@ -174,6 +206,7 @@ CandidateScore fit_on_track(const DiagnosisData& data, const Track& track,
 
 void keep_on_track(const CandidateScore& s, Track& track) {
   apply_effect(s.group, s.group_values, track.model);
+  track.model_key += effect_key(s.group, s.group_values) + "; ";
   if (s.group.params.size() != s.candidate.params.size()) {
     std::size_t offset = 0;
     for (CandidateScore& earlier : track.selected) {

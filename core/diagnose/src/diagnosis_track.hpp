@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "diagnosis_fit.hpp"
@@ -14,6 +15,7 @@ namespace swingfree::detail {
 struct Track {
   std::vector<std::size_t> train;  // indices of the runs it fits on
   CraneModel model{};              // the nominal model with the effects selected so far
+  std::string model_key;           // ... named: the effects applied to the nominal and their values
   std::vector<CandidateScore> selected;
   std::vector<EffectCandidate> remaining;   // candidates not yet selected
   std::vector<CandidateScore> first_round;  // its own first-round fits: later rounds' warm starts
@@ -31,8 +33,11 @@ Track make_track(const DiagnosisData& data, const CraneModel& nominal,
 
 // Screens every remaining candidate on the track's runs: a quick fit of each (a short polish from
 // the best of its start grid and, in later rounds, the track's first-round fit) scored by the
-// share of the gap it removes in its own stage; the best budget.full_fits are polished, fitted jointly with
-// the earlier effects of their stage group and scored again. Returns every candidate, the fully
+// share of the gap it removes in its own stage; the best budget.full_fits are polished, fitted
+// jointly with the earlier effects of their stage group and scored again. Candidates are fitted
+// in order of their stage group's share of the gap, which bounds what they can remove; once that
+// many fits beat a candidate's bound it is left unfitted ("NOT_FITTED", the model's own values,
+// nothing removed): it could not have been among the best. Returns every candidate, the fully
 // fitted ones first, each part best first.
 std::vector<CandidateScore> screen_track(const DiagnosisData& data, const Track& track,
                                          const TrackBudget& budget);
