@@ -185,9 +185,12 @@ class Diagnoser {
                                : 0.0;
     tell("stage analysis of the calibrated model", 0.99);
     report.calibrated = analyze_stages(report.calibrated_model, runs_);
+    // A remainder that cannot be told from the noise (the test that ends forward selection) is
+    // not an unexplained gap, whatever its share of a small gap.
+    const bool large_remainder = report.unexplained_pct >= options_.max_unexplained_pct &&
+                                 gap_significant(excess_rms(current, noise_));
     report.unexplained = report.significant_gap &&
-                         (report.selected.empty() ||
-                          report.unexplained_pct >= options_.max_unexplained_pct ||
+                         (report.selected.empty() || large_remainder ||
                           std::any_of(report.selected.begin(), report.selected.end(), on_a_bound));
     if (report.unexplained) report.unexplained_where = report.calibrated.where();
     return report;

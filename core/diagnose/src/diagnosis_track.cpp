@@ -137,6 +137,27 @@ bool by_removed(const CandidateScore& a, const CandidateScore& b) {
   return a.insample_gap_removed_pct > b.insample_gap_removed_pct;
 }
 
+// Of two fits that remove the same gap (within kSameRemovalPct points), the one with fewer
+// parameters ranks first: the runs cannot tell them apart, and the simpler one is the claim they
+// support. E.g. in saturation a servo's amplifier bias moves both saturated speeds alike, which
+// two free speed limits reproduce exactly.
+constexpr double kSameRemovalPct = 0.1;
+
+void prefer_fewer_params(std::vector<CandidateScore>& ranked) {
+  for (bool swapped = true; swapped;) {
+    swapped = false;
+    for (std::size_t k = 1; k < ranked.size(); ++k) {
+      const CandidateScore& ahead = ranked[k - 1];
+      const CandidateScore& simpler = ranked[k];
+      if (simpler.candidate.params.size() < ahead.candidate.params.size() &&
+          simpler.insample_gap_removed_pct >= ahead.insample_gap_removed_pct - kSameRemovalPct) {
+        std::swap(ranked[k - 1], ranked[k]);
+        swapped = true;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 double group_share(const StageAnalysis& a, const EffectCandidate& c) {
@@ -193,6 +214,7 @@ std::vector<CandidateScore> screen_track(const DiagnosisData& data, const Track&
   std::vector<CandidateScore> out;
   for (std::size_t j = 0; j < full; ++j) out.push_back(complete(data, track, analysis, quick[j], budget));
   std::stable_sort(out.begin(), out.end(), by_removed);
+  prefer_fewer_params(out);
   out.insert(out.end(), quick.begin() + full, quick.end());
   return out;
 }

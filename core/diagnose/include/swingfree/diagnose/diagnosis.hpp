@@ -46,7 +46,8 @@ struct DiagnosisOptions {
   double min_gap_noise_factor{1.0};
   double min_gap_rad{deg_to_rad(0.03)};
   // The verdict is "unexplained" when the selected effects leave at least this share (%) of the
-  // gap above the noise, when none is selected although the gap is significant, or when a fitted
+  // gap above the noise and what they leave is itself a significant gap (the thresholds above),
+  // when none is selected although the gap is significant, or when a fitted
   // parameter the runs pin down sits on its bound: the library's nearest effect is then not the
   // cause.
   double max_unexplained_pct{30.0};
