@@ -133,6 +133,9 @@ std::vector<DiagnosisCase> diagnosis_cases(const CraneModel& nominal, int trials
       c.nominal.actuators.of(Axis::slew).v_min_V = -1000.0;
       c.expected = {{EffectId::speed_saturation, Axis::slew}};
       c.spec = spec_for(++run_seed, runs_per_case, false);
+      // Every run saturates the slew both ways: leaving any one out, the others still show both
+      // limits, which the nominal model has no trace of.
+      c.spec.min_peak_rate[static_cast<int>(Axis::slew)] = saturating_peak_rate(c.truth.model, Axis::slew);
       out.push_back(c);
     }
     out.push_back(outside_case(true, nominal, rng, ++run_seed, runs_per_case));

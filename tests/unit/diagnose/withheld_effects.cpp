@@ -20,15 +20,19 @@ bool applicable(EffectId effect, const CraneModel& nominal) {
          nominal.actuators.model == ActuatorModel::servo;
 }
 
-double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal) {
-  if (effect != EffectId::amplifier_bias || nominal.actuators.model != ActuatorModel::servo) return 0.0;
+double saturating_peak_rate(const CraneModel& model, Axis axis, double extra_bias_V) {
   // Saturated joint speed Km (V + Vb -+ Vdz) / N per direction (docs/physics.md), joint units.
-  const ServoParams& p = nominal.actuators.of(axis);
+  const ServoParams& p = model.actuators.of(axis);
   const double per_volt =
-      p.km_rad_per_V_s / p.gear_ratio * (axis == Axis::hoist ? nominal.geometry.drum_radius_m : 1.0);
+      p.km_rad_per_V_s / p.gear_ratio * (axis == Axis::hoist ? model.geometry.drum_radius_m : 1.0);
   const double up = per_volt * (p.v_max_V + p.v_bias_V - p.v_deadzone_V);
   const double down = -per_volt * (p.v_min_V + p.v_bias_V + p.v_deadzone_V);
-  return 1.1 * (std::max(up, down) + per_volt * kBiasShiftMaxV);
+  return 1.1 * (std::max(up, down) + per_volt * extra_bias_V);
+}
+
+double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal) {
+  if (effect != EffectId::amplifier_bias || nominal.actuators.model != ActuatorModel::servo) return 0.0;
+  return saturating_peak_rate(nominal, axis, kBiasShiftMaxV);
 }
 
 // Longer than most: one switch case per library effect, a table of ranges best read in one piece.

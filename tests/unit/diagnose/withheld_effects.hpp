@@ -37,4 +37,8 @@ bool applicable(EffectId effect, const CraneModel& nominal);
 // speed with the largest bias withhold draws.
 double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal);
 
+// 1.1 times the faster of a servo axis' two saturated joint speeds (joint units per s) with
+// extra_bias_V more amplifier bias either way: a peak command that saturates the axis both ways.
+double saturating_peak_rate(const CraneModel& model, Axis axis, double extra_bias_V = 0.0);
+
 }  // namespace swingfree::testing
