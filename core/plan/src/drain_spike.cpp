@@ -104,31 +104,4 @@ void DrainSpikes::add_spike(Axis a, double area, double start_s, std::vector<dou
   for (double at : times) v->push_back(command.rate_at(at) + spike.rate_at(at));
   *t = std::move(times);
 }
-
-// The corners of a profile fall between samples, and a plan flown with exact corners would not
-// be the one the sampled command history delivers.
-RateProfile on_sample_grid(const RateProfile& exact, double sample_s) {
-  const double end_s = exact.end_time_s();
-  std::vector<double> gt, gv;
-  const auto keep = [&](double at, double rate) {
-    // Drop the middle of three collinear knots.
-    const std::size_t n = gt.size();
-    if (n >= 2) {
-      const double slope_before = (gv[n - 1] - gv[n - 2]) / (gt[n - 1] - gt[n - 2]);
-      const double slope_after = (rate - gv[n - 1]) / (at - gt[n - 1]);
-      if (std::abs(slope_after - slope_before) <= 1e-12 * (1.0 + std::abs(slope_before))) {
-        gt.back() = at;
-        gv.back() = rate;
-        return;
-      }
-    }
-    gt.push_back(at);
-    gv.push_back(rate);
-  };
-  // Up to the first sample at or after the end, where the sampled history reaches zero.
-  const int last = static_cast<int>(std::ceil(end_s / sample_s - 1e-9));
-  for (int k = 0; k <= last; ++k) keep(k * sample_s, k < last ? exact.rate_at(k * sample_s) : 0.0);
-  return RateProfile(std::move(gt), std::move(gv));
-}
-
 }  // namespace swingfree::detail

@@ -47,9 +47,4 @@ class DrainSpikes {
 
   const ManeuverRequest& r_;
 };
-
-// The profile as its command samples every sample_s fly it (linear between samples, zero from
-// the first sample at or after its end): knots on the sample grid wherever the slope changes.
-RateProfile on_sample_grid(const RateProfile& exact, double sample_s);
-
 }  // namespace swingfree::detail

@@ -28,6 +28,9 @@ struct AxisSetup {
 std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r);
 // The ramp every level change takes: kMinRamp_s, at least two command samples.
 double level_ramp_s(const ManeuverRequest& r);
+// The profile as its command samples every sample_s fly it (linear between samples, zero from
+// the first sample at or after its end): knots on the sample grid wherever the slope changes.
+RateProfile on_sample_grid(const RateProfile& exact, double sample_s);
 
 class SolveFamily {
  public:
