@@ -7,7 +7,8 @@
 // evaluations. The tables in docs/optimizer.md come from `scripts/sweep.sh`.
 //
 //   workspace_sweep [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis; one line
-//                                             per maneuver on stderr)
+//                                             per maneuver on stderr; SWEEP_ONLY=KIND, e.g.
+//                                             "slew only", optimizes that kind alone)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -135,6 +136,9 @@ int main(int argc, char** argv) {
                          "bang_coast_bang]]]\n");
     return 2;
   }
+  // SWEEP_ONLY=NAME optimizes only the maneuvers of the kind NAME (the others are drawn and
+  // skipped, so each maneuver is the one the whole sweep has).
+  const char* only = std::getenv("SWEEP_ONLY");
   std::mt19937 rng(seed);
   std::vector<Outcome> outcomes;
   for (int i = 0; i < count; ++i) {
@@ -142,6 +146,7 @@ int main(int argc, char** argv) {
     // Every fourth maneuver of a kind avoids saturation (the paper's Method 1).
     const Saturation saturation = (i / kKinds) % 4 == 3 ? Saturation::avoid : Saturation::allowed;
     ManeuverRequest r = draw(kind, saturation, rng);
+    if (only != nullptr && std::string(only) != kKindNames[kind]) continue;
     r.basis = basis;
     const std::clock_t c0 = std::clock();
     const ManeuverResult res = optimize(r);

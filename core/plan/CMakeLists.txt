@@ -13,5 +13,6 @@ swingfree_core_room(plan
     src/family_search.cpp
     src/two_row_lp.cpp
     src/reference_duration.cpp
+    src/slew_pulse_train.cpp
     src/optimizer.cpp
   LINKS swingfree::sim Eigen3::Eigen)

@@ -139,7 +139,8 @@ class FamilySolve {
       swing_allowance_rad_.assign(cables_.size(), 0.0);
       pinned_duration_s_.reset();
       Eigen::MatrixXd jacobian;
-      if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian)) {
+      if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian) ||
+          !solve_second_seed(fraction, &x, &ratio, &jacobian)) {
         out.stop_reason = "cancelled or evaluation budget reached";
         break;
       }
@@ -199,6 +200,35 @@ class FamilySolve {
     return sink.result();
   }
 
+  // The family's second start at this coast speed, beside the first one's solve (x, ratio): the
+  // better of the two is kept (the shorter of two feasible plans, else the one closer to the
+  // tolerances), decodable (the first's layout seeded again when it stays). False when
+  // cancelled or out of budget.
+  bool solve_second_seed(double fraction, std::vector<double>* x, double* ratio,
+                         Eigen::MatrixXd* jacobian) {
+    const double first_s = family_.plan_at(*x, fraction).duration_s();
+    std::optional<std::vector<double>> second = family_.second_seed(fraction);
+    if (!second) return true;
+    double second_ratio = kInfeasible;
+    Eigen::MatrixXd second_jacobian;
+    const std::vector<double> first_allowance_rad = swing_allowance_rad_;
+    swing_allowance_rad_.assign(cables_.size(), 0.0);
+    if (!solve(*second, fraction, kTargetRatio, &second_ratio, &second_jacobian)) return false;
+    const bool second_better =
+        second_ratio <= 1.0 && *ratio <= 1.0
+            ? family_.plan_at(*second, fraction).duration_s() < first_s
+            : second_ratio < *ratio;
+    if (second_better) {
+      *x = std::move(*second);
+      *ratio = second_ratio;
+      *jacobian = std::move(second_jacobian);
+    } else {
+      family_.seed(fraction);
+      swing_allowance_rad_ = first_allowance_rad;
+    }
+    return true;
+  }
+
   // Residuals in tolerance units over the design cable lengths (the swing samples after tf over
   // the allowed residual amplitude, the joints' mid-hold error over their tolerance, and the
   // pull towards the fastest coast) and the worst constraint ratio of the real metrics. False
@@ -211,11 +241,14 @@ class FamilySolve {
     const std::vector<double> pulls = family_.pulls(x);
     const int tail = 1 + static_cast<int>(pulls.size());
     residuals->resize(per_cable * static_cast<int>(cables_.size()) + tail);
-    // The continuation's pinned duration (shorten()); zero while none is pinned.
+    // The continuation's pinned duration (shorten()); zero while none is pinned. The exact
+    // plan's duration: the flown one steps with the command sample grid, and a residual that
+    // steps has no slope for the solve to follow.
     (*residuals)(residuals->size() - tail) =
-        pinned_duration_s_ ? kPinWeight * (plan.duration_s() - *pinned_duration_s_) /
-                                 (kDurationResolution_s)
-                           : 0.0;
+        pinned_duration_s_
+            ? kPinWeight * (family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) /
+                  kDurationResolution_s
+            : 0.0;
     // The family's weak pulls: among plans that meet the tolerances, the solve prefers the
     // shorter.
     for (std::size_t k = 0; k < pulls.size(); ++k) {
@@ -302,26 +335,31 @@ class FamilySolve {
   }
 
   // The solve finds a plan that meets the tolerances, not the shortest one: a continuation pins
-  // the duration a step below the last accepted plan and solves again from it (the Jacobian
-  // carried along), accepting plans that keep kShortenedRatio of margin; the step grows on
-  // success and halves on failure down to kDurationResolution_s. Leaves the shortest accepted
-  // plan in x. False when an evaluation was refused.
+  // the duration (the family's continuous one) a step below the last accepted plan and solves
+  // again from it (the Jacobian carried along), accepting plans that keep kShortenedRatio of
+  // margin and whose flown duration does not grow; the step grows on success and halves on
+  // failure down to kDurationResolution_s. Leaves the shortest accepted plan in x. False when an
+  // evaluation was refused.
   bool shorten(std::vector<double>& x, double fraction, double* ratio, Eigen::MatrixXd* J) {
     const double period = longest_period_s(r_);
     double step = kFirstShorteningStep * period;
-    double duration = family_.plan_at(x, fraction).duration_s();
+    double duration = family_.pinned_duration_s(x, fraction);
+    double flown_s = family_.plan_at(x, fraction).duration_s();
     while (step >= kDurationResolution_s) {
       pinned_duration_s_ = duration - step;
       std::vector<double> trial = x;
       double trial_ratio = kInfeasible;
       Eigen::MatrixXd trial_J = *J;
       if (!solve(trial, fraction, kShortenedRatio, &trial_ratio, &trial_J)) return false;
-      const double trial_duration = family_.plan_at(trial, fraction).duration_s();
-      if (trial_ratio <= kShortenedRatio && trial_duration < duration) {
+      const double trial_duration = family_.pinned_duration_s(trial, fraction);
+      const double trial_flown_s = family_.plan_at(trial, fraction).duration_s();
+      if (trial_ratio <= kShortenedRatio && trial_duration < duration &&
+          trial_flown_s <= flown_s) {
         x = trial;
         *ratio = trial_ratio;
         *J = trial_J;
         duration = trial_duration;
+        flown_s = trial_flown_s;
         step *= 1.5;
       } else {
         step *= 0.5;
@@ -357,7 +395,7 @@ class FamilySolve {
     const auto done = [&] {
       return *best_ratio <= target_ratio &&
              (!pinned_duration_s_ ||
-              std::abs(family_.plan_at(x, fraction).duration_s() - *pinned_duration_s_) <=
+              std::abs(family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) <=
                   0.5 * kDurationResolution_s);
     };
     const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;

@@ -6,6 +6,7 @@
 
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/reference_duration.hpp"
+#include "swingfree/plan/slew_pulse_train.hpp"
 #include "swingfree/sim/payload.hpp"
 
 namespace swingfree::detail {
@@ -65,9 +66,21 @@ PulseFamily::PulseFamily(const ManeuverRequest& r)
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
+  slew_on_fixed_circle_ = axes_[static_cast<int>(Axis::slew)].active &&
+                          !axes_[static_cast<int>(Axis::luff)].active &&
+                          !axes_[static_cast<int>(Axis::hoist)].active;
 }
 
 std::vector<double> PulseFamily::seed(double fraction) const {
+  return seed_from(fraction, slew_on_fixed_circle_);
+}
+
+std::optional<std::vector<double>> PulseFamily::second_seed(double fraction) const {
+  if (!axes_[static_cast<int>(Axis::slew)].active) return std::nullopt;
+  return seed_from(fraction, !slew_on_fixed_circle_);
+}
+
+std::vector<double> PulseFamily::seed_from(double fraction, bool planar_slew) const {
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
                         hoist.active ? fraction * hoist.speed_limit : 0.0};
@@ -82,8 +95,16 @@ std::vector<double> PulseFamily::seed(double fraction) const {
     const auto runs_for = [&](double commanded) {
       const double travel_s = std::abs(commanded) / (fraction * s.speed_limit);
       std::vector<Pulse> runs;
+      const std::optional<std::vector<SlewPulse>> train =
+          a == Axis::slew && planar_slew
+              ? slew_pulse_train(commanded, fraction * s.speed_limit,
+                                 0.5 * (r_.start.cable_m + r_.end.cable_m),
+                                 r_.model.geometry.gravity_mps2)
+              : std::nullopt;
       if (a == Axis::hoist) {
         runs = {{0.0, travel_s}};
+      } else if (train) {
+        for (const SlewPulse& p : *train) runs.push_back({p.start_s, p.end_s});
       } else {
         runs = runs_of(speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
       }
@@ -110,6 +131,17 @@ std::vector<double> PulseFamily::seed(double fraction) const {
 }
 
 ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction) const {
+  return decode(x, fraction, nullptr);
+}
+
+double PulseFamily::pinned_duration_s(const std::vector<double>& x, double fraction) const {
+  double end_s = 0.0;
+  decode(x, fraction, &end_s);
+  return end_s;
+}
+
+ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
+                                 double* pulses_end_s) const {
   const std::vector<AxisLayout>& layout = layouts_.at(fraction);
   ManeuverPlan plan;
   for (int i = 0; i < kAxisCount; ++i) {
@@ -118,7 +150,7 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
   }
   std::size_t j = 0;
   int last = active_.front();
-  double last_end_s = 0.0;
+  double last_end_s = 0.0, last_pulse_end_s = 0.0;
   std::array<std::pair<std::vector<double>, std::vector<double>>, kAxisCount> knots;
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const int i = active_[k];
@@ -132,6 +164,7 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
       append_pulse(pulse, rate, ramp_s_, &t, &v);
       earliest_s = t.back() + ramp_s_;
     }
+    last_pulse_end_s = std::max(last_pulse_end_s, t.back());
     if (layout[k].drain) {
       const double speed = axes_[i].speed_limit;
       drains_.add(static_cast<Axis>(i), x[j] * speed, x[j + 1] * speed, &t, &v);
@@ -140,8 +173,10 @@ ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction)
     if (t.back() > last_end_s) last = i, last_end_s = t.back();
   }
   // The hold follows the axis that ends last.
-  knots[last].first.push_back(last_end_s + std::clamp(x.back(), 0.0, horizon_s_));
+  const double hold_s = std::clamp(x.back(), 0.0, horizon_s_);
+  knots[last].first.push_back(last_end_s + hold_s);
   knots[last].second.push_back(0.0);
+  if (pulses_end_s != nullptr) *pulses_end_s = last_pulse_end_s + hold_s;
   for (int i : active_) {
     plan.axis[i].basis = Basis::piecewise_linear;
     plan.axis[i].knots =

@@ -19,7 +19,12 @@ class PulseFamily final : public SolveFamily {
   explicit PulseFamily(const ManeuverRequest& r);
   const char* name() const override { return "speed-limited pulses"; }
   std::vector<double> seed(double fraction) const override;
+  // A moving slew's other seed: the straight-line optimum's pulses where the seed has the planar
+  // train's (a slew alone), the planar train's otherwise.
+  std::optional<std::vector<double>> second_seed(double fraction) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
+  // The last pulse's end plus the hold (drain spikes follow it on the sample grid).
+  double pinned_duration_s(const std::vector<double>& x, double fraction) const override;
   double unknown_scale(std::size_t j) const override;
   bool starts_at_upper_bound(std::size_t) const override { return false; }
   std::vector<double> pulls(const std::vector<double>& x) const override;
@@ -29,10 +34,19 @@ class PulseFamily final : public SolveFamily {
     int pulses{0};
     bool drain{false};  // two more unknowns after the pulses: the drain spikes' areas / speed limit
   };
+  std::vector<double> seed_from(double fraction, bool planar_slew) const;
+  // The plan of x, and (where given) the last pulse's end plus the hold.
+  ManeuverPlan decode(const std::vector<double>& x, double fraction, double* pulses_end_s) const;
+
   const ManeuverRequest& r_;
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
   double ramp_s_{kMinRamp_s};
+  // A slew alone (luff and cable fixed) is seeded first from the planar pendulum's pulse train
+  // (slew_pulse_train.hpp), whose swing does not turn with the boom, then from the straight-line
+  // optimum; a slew with the luff or the hoist the other way round (the luff's motion gives the
+  // solve radial control, the train is computed on the mean cable).
+  bool slew_on_fixed_circle_{false};
   // Pulse times and the hold stay within the request's own time horizon (the one without
   // max_duration): a solve step cannot send a pulse, and every later simulation, far out.
   double horizon_s_{0.0};

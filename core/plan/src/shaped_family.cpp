@@ -157,6 +157,14 @@ ManeuverPlan ShapedFamily::plan_at(const std::vector<double>& x, double fraction
   return plan;
 }
 
+double ShapedFamily::pinned_duration_s(const std::vector<double>& x, double fraction) const {
+  double end_s = 0.0;
+  for (std::size_t k = 0; k < active_.size(); ++k) {
+    end_s = std::max(end_s, step_of(x.data() + kPerAxis * k, active_[k], fraction).tf_s());
+  }
+  return end_s + std::clamp(x[kPerAxis * active_.size()], 0.0, horizon_s_);
+}
+
 double ShapedFamily::unknown_scale(std::size_t j) const {
   if (j == kPerAxis * active_.size()) return 0.05 * longest_period_s(r_);  // hold
   if (j > kPerAxis * active_.size()) return 0.02 * longest_period_s(r_);   // drain spikes

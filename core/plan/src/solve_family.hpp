@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,14 @@ class SolveFamily {
   virtual const char* name() const = 0;
   // The starting unknowns for a coast speed of `fraction` of the speed limit.
   virtual std::vector<double> seed(double fraction) const = 0;
+  // Another start at the same coast speed, solved beside the seed; plan_at() decodes in the
+  // layout of the seed made last.
+  virtual std::optional<std::vector<double>> second_seed(double) const { return std::nullopt; }
   virtual ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const = 0;
+  // The duration the min_time continuation pins: continuous in the unknowns. A plan's own
+  // duration steps where it ends on the command sample grid (rate histories, drain spikes), and
+  // a pin that steps gives the solve no slope to follow.
+  virtual double pinned_duration_s(const std::vector<double>& x, double fraction) const = 0;
   // The size of a meaningful change of unknown j (the solve works in these units).
   virtual double unknown_scale(std::size_t j) const = 0;
   // Whether unknown j starts at its upper bound (finite differences then look down).

@@ -9,6 +9,7 @@ add_executable(plan_tests
   solver_behaviour_test.cpp
   workspace_test.cpp
   reference_duration_test.cpp
+  slew_pulse_train_test.cpp
 )
 target_link_libraries(plan_tests PRIVATE swingfree::plan GTest::gtest_main)
 gtest_discover_tests(plan_tests DISCOVERY_TIMEOUT 60)

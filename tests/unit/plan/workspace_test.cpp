@@ -1,9 +1,9 @@
 // min_time across the workspace with default options: a fixed set of maneuvers of every kind
 // (three axes, slew and luff, slew only, luff only, hoist only, 1-3 deg moves; both saturation
-// modes), each checked by flying its plan again rather than by trusting the solver's flag; a
-// larger max_duration never gives a longer maneuver; and a long slew under saturation: avoid,
-// whose servo cannot be drained and so cannot hold the joint in time, is reported as
-// infeasible, naming the tolerance it misses.
+// modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
+// again rather than by trusting the solver's flag; a larger max_duration never gives a longer
+// maneuver; and a long slew under saturation: avoid, whose servo cannot be drained and so cannot
+// hold the joint in time, is reported as infeasible, naming the tolerance it misses.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -69,6 +69,7 @@ TEST(Workspace, EveryCaseMeetsItsTolerancesWhenFlownAgain) {
     EXPECT_TRUE(res.solver.violations.empty());
     EXPECT_LE(res.duration_s, time_horizon_s(r));
     EXPECT_GE(res.duration_s, kinematic_lower_bound_s(r));
+    EXPECT_LE(res.duration_s, duration_yardstick_s(r));
     // The plan flown again on the request's (servo) model: the tolerances themselves.
     const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
     ASSERT_TRUE(m.completed);

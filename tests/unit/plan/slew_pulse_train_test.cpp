@@ -1,0 +1,151 @@
+// The slew's pulse train on the planar pendulum (slew_pulse_train.hpp) against an integration of
+// the payload in the horizontal plane with the boom tip on its circle, and the reason for it:
+// the straight-line optimum (reference_duration.hpp) swings on once the boom has turned.
+#include "swingfree/plan/slew_pulse_train.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "swingfree/plan/reference_duration.hpp"
+#include "swingfree/sim/units.hpp"
+
+namespace swingfree {
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kSpeed_rad_s = 13.51 * kPi / 180.0;
+constexpr double kTipRadius_m = 1.68;  // 2.37 m boom at 45 deg
+
+double period_s(double cable_m) { return 2.0 * kPi * std::sqrt(cable_m / kG); }
+
+struct PlanarFlight {
+  double travel_rad{0.0};
+  double residual_rad{0.0};  // swing amplitude after the move
+  double peak_rad{0.0};      // largest swing during the move
+};
+
+// A piecewise-constant slew rate: `rate_rad_s` until `end_s`.
+struct RateSegment {
+  double end_s;
+  double rate_rad_s;
+};
+
+// The payload's horizontal position x (complex) under the tip p = R e^(i theta):
+// x'' = (g / L) (p - x), the small-swing pendulum in the plane, by classical Runge-Kutta with
+// steps of at most 0.1 ms that end on every rate change (a formulation of its own: nothing of
+// the mode sums).
+PlanarFlight fly_planar(const std::vector<RateSegment>& segments, double cable_m) {
+  using Complex = std::complex<double>;
+  const double w2 = kG / cable_m;
+  struct State {
+    Complex x, v;
+    double theta;
+  };
+  PlanarFlight f;
+  State s{Complex(kTipRadius_m, 0.0), Complex(0.0), 0.0};
+  double t = 0.0;
+  for (const RateSegment& segment : segments) {
+    const auto derivative = [&](const State& q) {
+      return State{q.v, w2 * (std::polar(kTipRadius_m, q.theta) - q.x), segment.rate_rad_s};
+    };
+    const auto add = [](const State& q, const State& d, double h) {
+      return State{q.x + h * d.x, q.v + h * d.v, q.theta + h * d.theta};
+    };
+    const int steps = static_cast<int>(std::ceil((segment.end_s - t) / 1e-4));
+    const double dt = steps > 0 ? (segment.end_s - t) / steps : 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const State k1 = derivative(s), k2 = derivative(add(s, k1, 0.5 * dt));
+      const State k3 = derivative(add(s, k2, 0.5 * dt)), k4 = derivative(add(s, k3, dt));
+      s.x += dt / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
+      s.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
+      s.theta += dt * segment.rate_rad_s;
+      f.peak_rad =
+          std::max(f.peak_rad, std::abs(s.x - std::polar(kTipRadius_m, s.theta)) / cable_m);
+    }
+    t = std::max(t, segment.end_s);
+  }
+  // At rest the tip stands still: the swing's amplitude from offset and rate.
+  const Complex offset = s.x - std::polar(kTipRadius_m, s.theta);
+  f.residual_rad = std::sqrt(std::norm(offset) + std::norm(s.v) / w2) / cable_m;
+  f.travel_rad = s.theta;
+  return f;
+}
+
+PlanarFlight fly_train(const std::vector<SlewPulse>& train, double cable_m) {
+  std::vector<RateSegment> segments;
+  for (const SlewPulse& p : train) {
+    segments.push_back({p.start_s, 0.0});
+    segments.push_back({p.end_s, kSpeed_rad_s});
+  }
+  return fly_planar(segments, cable_m);
+}
+
+// The straight-line optimum flown on the circle: the swing excited as the slew starts keeps its
+// plane while the boom turns, so the stop, tangential to the turned boom, cannot cancel it. What
+// remains grows with the angle turned: about the angle (rad) times the swing, 1 % of the peak
+// already at one degree.
+TEST(SlewPulseTrain, TheStraightLineOptimumSwingsOnOnceTheBoomHasTurned) {
+  const double cable_m = 1.0;
+  double previous_pct = 0.0;
+  for (double travel_deg : {1.0, 2.0, 5.0, 20.0}) {
+    const double travel_rad = deg_to_rad(travel_deg);
+    const SpeedLimitedOptimum opt =
+        speed_limited_optimum(travel_rad / kSpeed_rad_s, CableRamp{cable_m, cable_m, 0.0}, kG);
+    std::vector<RateSegment> segments;
+    for (std::size_t k = 0; k < opt.rate_fraction.size(); ++k) {
+      segments.push_back({opt.interval_s * static_cast<double>(k + 1),
+                          kSpeed_rad_s * opt.rate_fraction[k]});
+    }
+    const PlanarFlight f = fly_planar(segments, cable_m);
+    const double pct = 100.0 * f.residual_rad / f.peak_rad;
+    std::printf("straight-line optimum of %4.1f deg on the circle: %.2f %% of the peak\n",
+                travel_deg, pct);
+    EXPECT_GT(pct, 0.5 * travel_rad * 100.0) << travel_deg;
+    EXPECT_GT(pct, previous_pct) << travel_deg;
+    previous_pct = pct;
+  }
+}
+
+TEST(SlewPulseTrain, LeavesThePlanarPendulumAtRest) {
+  for (double cable_m : {0.5, 1.0, 1.5}) {
+    for (double travel_deg : {1.0, 5.0, 20.0, 40.0, 120.0, 180.0}) {
+      const double travel_rad = deg_to_rad(travel_deg);
+      const auto train = slew_pulse_train(-travel_rad, kSpeed_rad_s, cable_m, kG);
+      ASSERT_TRUE(train.has_value()) << travel_deg;
+      const PlanarFlight f = fly_train(*train, cable_m);
+      const double travel_s = travel_rad / kSpeed_rad_s, period = period_s(cable_m);
+      const double excess = (train->back().end_s - travel_s) / period;
+      std::printf("cable %.1f m, %5.1f deg: D + %.3f T, residual %.1e of the peak\n", cable_m,
+                  travel_deg, excess, f.residual_rad / f.peak_rad);
+      EXPECT_NEAR(f.travel_rad, travel_rad, 1e-9);
+      EXPECT_LT(f.residual_rad, 1e-6 * f.peak_rad) << travel_deg;
+      EXPECT_LT(slew_pulse_residual(*train, kSpeed_rad_s, cable_m, kG), 1e-8);
+      EXPECT_EQ(train->front().start_s, 0.0);
+      // Never shorter than the travel, and within a period of it: a first pulse, a period of
+      // pulses and gaps that cancels both modes, then the rest.
+      EXPECT_GE(excess, 0.0);
+      EXPECT_LE(excess, 1.0);
+    }
+  }
+}
+
+// Long slews settle near D + T/3 (the unity-magnitude shaper's excess per move); short ones need
+// close to a full period where the straight line's optimum needs (D + T) / 2.
+TEST(SlewPulseTrain, ExcessOverTheTravelTime) {
+  const double period = period_s(1.0);
+  const auto excess_of = [&](double travel_deg) {
+    const double travel_rad = deg_to_rad(travel_deg);
+    return (slew_pulse_train(travel_rad, kSpeed_rad_s, 1.0, kG)->back().end_s -
+            travel_rad / kSpeed_rad_s) / period;
+  };
+  EXPECT_NEAR(excess_of(120.0), 1.0 / 3.0, 0.05);
+  EXPECT_NEAR(excess_of(180.0), 1.0 / 3.0, 0.05);
+  EXPECT_GT(excess_of(2.0), 0.9);
+  EXPECT_GT(excess_of(5.0), excess_of(20.0));
+}
+
+}  // namespace
+}  // namespace swingfree
