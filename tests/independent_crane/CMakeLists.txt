@@ -10,8 +10,11 @@ add_library(independent_crane STATIC
 target_include_directories(independent_crane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(independent_crane PUBLIC swingfree::diagnose Eigen3::Eigen)
 
+# Plans of the core's optimizer flown on the engine and measured by the core's metrics.
+add_library(independent_crane_plans STATIC src/flown_metrics.cpp)
+target_link_libraries(independent_crane_plans PUBLIC independent_crane swingfree::plan)
+
 add_executable(independent_crane_tests test/agreement_test.cpp test/mechanisms_test.cpp
   test/plans_flown_test.cpp)
-target_link_libraries(independent_crane_tests PRIVATE independent_crane swingfree::plan
-  GTest::gtest_main)
+target_link_libraries(independent_crane_tests PRIVATE independent_crane_plans GTest::gtest_main)
 gtest_discover_tests(independent_crane_tests DISCOVERY_TIMEOUT 60)

@@ -6,17 +6,14 @@
 // that leans hardest on the servo model.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "independent_crane/fly.hpp"
-#include "swingfree/plan/metrics.hpp"
+#include "independent_crane/flown_metrics.hpp"
 #include "swingfree/plan/optimizer.hpp"
 #include "swingfree/plan/plan_evaluation.hpp"
-#include "swingfree/sim/payload.hpp"
 #include "swingfree/sim/units.hpp"
 
 namespace independent_crane {
@@ -27,35 +24,6 @@ using namespace swingfree;
 // A boom configuration in user units.
 StartConfiguration at(double slew_deg, double luff_deg, double cable_m) {
   return {deg_to_rad(slew_deg), deg_to_rad(luff_deg), cable_m};
-}
-
-// The metrics of a run flown on the engine, by the core's own definitions: the engine's log
-// streamed into MetricsSink as samples.
-ManeuverMetrics metrics_on_engine(const ManeuverRequest& r, const ManeuverPlan& plan) {
-  MetricsSpec spec =
-      make_metrics_spec(r.model, plan.duration_s(), r.end, r.residual_tolerance_pct,
-                        r.position_tolerance_rad, r.cable_tolerance_m);
-  // As the optimizer holds them: from one slowest period after tf.
-  spec.hold_from_s =
-      spec.command_end_s +
-      pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
-  const JointCommands commands = plan.commands();
-  const MeasuredRun run = fly(Crane{r.model}, commands, r.start,
-                              spec.window_end_s + 2.0 / r.sample_hz, SensorModel::exact());
-  MetricsSink sink(r.model, commands, r.start, spec);
-  for (std::size_t k = 0; k < run.size(); ++k) {
-    Sample s;
-    s.t_s = static_cast<double>(k) / run.sample_hz;
-    for (int a = 0; a < kAxisCount; ++a) {
-      s.cmd_rate[a] = commands.axis[a].rate_at(s.t_s);
-      s.joint[a] = run.joint[a][k];
-      s.joint_rate[a] = k == 0 ? 0.0 : (run.joint[a][k] - run.joint[a][k - 1]) * run.sample_hz;
-    }
-    s.swing_tangential_rad = run.swing_tangential_rad[k];
-    s.swing_radial_rad = run.swing_radial_rad[k];
-    if (!sink.on_sample(s)) break;
-  }
-  return sink.result();
 }
 
 TEST(PlansFlownOnTheIndependentEngine, MeetTheirTolerancesThere) {
@@ -79,7 +47,7 @@ TEST(PlansFlownOnTheIndependentEngine, MeetTheirTolerancesThere) {
     r.end = c.end;
     const ManeuverResult res = optimize(r);
     ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
-    const ManeuverMetrics m = metrics_on_engine(r, res.plan);
+    const ManeuverMetrics m = metrics_on_engine(Crane{r.model}, r, res.plan);
     ASSERT_TRUE(m.completed);
     std::printf("%-22s %6.2f s: residual %.2f %% of the peak (core %.2f %%), held slew %.3f deg "
                 "luff %.3f deg cable %.4f m\n",
