@@ -77,16 +77,19 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
   std::vector<EffectParam> saturation;
   const double lo_pos = kLimitBelowObserved * seen.positive, hi_pos = kLimitAboveObserved * seen.positive;
   const double lo_neg = kLimitBelowObserved * seen.negative, hi_neg = kLimitAboveObserved * seen.negative;
+  // The servo's amplifier limits whose saturated joint speeds span those ranges.
+  std::vector<EffectParam> voltages;
+  const double per_rad = hoist ? nominal.geometry.drum_radius_m : 1.0;
+  if (cmd.positive > 0.0 && seen.positive > 0.0) {
+    voltages.push_back({"v_max", ParamUnit::volt, saturation_voltage(p, per_rad, lo_pos),
+                        saturation_voltage(p, per_rad, hi_pos), true});
+  }
+  if (cmd.negative > 0.0 && seen.negative > 0.0) {
+    voltages.push_back({"v_min", ParamUnit::volt, saturation_voltage(p, per_rad, -hi_neg),
+                        saturation_voltage(p, per_rad, -lo_neg), true});
+  }
   if (servo) {
-    const double per_rad = hoist ? nominal.geometry.drum_radius_m : 1.0;
-    if (cmd.positive > 0.0 && seen.positive > 0.0) {
-      saturation.push_back({"v_max", ParamUnit::volt, saturation_voltage(p, per_rad, lo_pos),
-                            saturation_voltage(p, per_rad, hi_pos), true});
-    }
-    if (cmd.negative > 0.0 && seen.negative > 0.0) {
-      saturation.push_back({"v_min", ParamUnit::volt, saturation_voltage(p, per_rad, -hi_neg),
-                            saturation_voltage(p, per_rad, -lo_neg), true});
-    }
+    saturation = voltages;
   } else {
     // Ideal actuators: a limit above the peak command never acts.
     if (cmd.positive > 0.0 && seen.positive > 0.0) {
@@ -99,6 +102,8 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
     }
   }
   if (!saturation.empty()) add(EffectId::speed_saturation, std::move(saturation));
+  // Ideal actuators: the model's servos instead, their limits from the data.
+  if (!servo && !voltages.empty()) add(EffectId::servo_model, std::move(voltages));
 
   if (servo) {
     add(EffectId::dead_zone, {{"v_deadzone", ParamUnit::volt, 0.0, std::max(1.5, 4.0 * p.v_deadzone_V)}});
@@ -169,6 +174,7 @@ const char* effect_name(EffectId e) {
     case EffectId::wind: return "wind";
     case EffectId::sensor_offset: return "sensor_offset";
     case EffectId::sensor_delay: return "sensor_delay";
+    case EffectId::servo_model: return "servo_model";
   }
   return "?";
 }
@@ -219,6 +225,7 @@ std::vector<EffectCandidate> effect_candidates(const CraneModel& nominal,
 }
 
 void apply_effect(const EffectCandidate& c, std::span<const double> values, CraneModel& model) {
+  if (c.effect == EffectId::servo_model) model.actuators.model = ActuatorModel::servo;
   for (std::size_t i = 0; i < c.params.size(); ++i) field(c, c.params[i].name, model) = values[i];
 }
 

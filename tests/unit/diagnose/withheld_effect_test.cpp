@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "swingfree/diagnose/diagnosis.hpp"
 #include "swingfree/sim/units.hpp"
@@ -81,7 +82,16 @@ TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
   expect_recovered(w, r, runs, spec);
 }
 
-INSTANTIATE_TEST_SUITE_P(Library, WithheldEffect, ::testing::Range(0, kEffectCount),
+// The library's effects that exist on the servo nominal model.
+std::vector<int> servo_effects() {
+  std::vector<int> out;
+  for (int e = 0; e < kEffectCount; ++e) {
+    if (testing::applicable(static_cast<EffectId>(e), paper_servo_model())) out.push_back(e);
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, WithheldEffect, ::testing::ValuesIn(servo_effects()),
                          [](const auto& info) {
                            return std::string(effect_name(static_cast<EffectId>(info.param)));
                          });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "swingfree/sim/units.hpp"
 
@@ -16,6 +17,7 @@ constexpr double kBiasShiftMaxV = 0.9;
 }  // namespace
 
 bool applicable(EffectId effect, const CraneModel& nominal) {
+  if (effect == EffectId::servo_model) return false;
   return effect != EffectId::coulomb_friction ||
          nominal.actuators.model == ActuatorModel::servo;
 }
@@ -123,6 +125,8 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
     case EffectId::sensor_delay:
       set("sensor_delay", fx.sensor_delay_s, uniform(0.1, 0.3), 0.02);
       break;
+    case EffectId::servo_model:
+      throw std::invalid_argument("withhold: the servo model is not an effect of one axis");
   }
   return w;
 }

@@ -28,7 +28,9 @@ struct WithheldEffect {
 // The nominal model with `effect` on (actuator effects on `axis`), parameters drawn from rng.
 WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, std::mt19937& rng);
 
-// Whether an effect exists for the nominal model (coulomb friction needs a servo).
+// Whether an effect exists for the nominal model (coulomb friction needs a servo). The servo
+// model is not withheld: it switches every axis' servo on, not an effect of one axis (the closed
+// loop's ideal-nominal case, closed_loop.hpp, flies the servo crane against ideal actuators).
 bool applicable(EffectId effect, const CraneModel& nominal);
 
 // The lowest peak command (joint units per s; 0: any) of runs that can show `effect` on `axis`

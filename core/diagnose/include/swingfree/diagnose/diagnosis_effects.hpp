@@ -1,7 +1,9 @@
 // The effect library of the diagnosis: each candidate is an effect (and the axis it acts on) with
 // bounded parameters that map onto model fields (docs/diagnosis.md has the table). On an ideal
 // nominal model the actuator candidates switch on the drive-chain effects of AxisEffects; on a
-// servo nominal model saturation, dead-zone, bias and lag re-fit the servo's own parameters.
+// servo nominal model saturation, dead-zone, bias and lag re-fit the servo's own parameters. An
+// ideal nominal model may also switch its servos on (`servo_model`): a joint that winds up and
+// creeps onto its target is a servo, which no drive-chain effect of ideal actuators reproduces.
 #pragma once
 
 #include <optional>
@@ -31,8 +33,11 @@ enum class EffectId {
   wind,
   sensor_offset,
   sensor_delay,
+  // Ideal nominal only: the model's own servos (ActuatorModel::servo, every axis) with the
+  // candidate axis' saturation voltages fitted to the data.
+  servo_model,
 };
-inline constexpr int kEffectCount = 14;
+inline constexpr int kEffectCount = 15;
 
 // The effect's id as it appears in reports ("speed_saturation", ...).
 const char* effect_name(EffectId e);
@@ -76,12 +81,14 @@ struct EffectCandidate {
 
 // Every candidate that the runs can reveal on top of the nominal model: actuator effects on the
 // axes the runs command (saturation only in the directions they command), coulomb friction only
-// for a servo nominal model, every payload and sensor effect. Bounds are physical ranges scaled
+// for a servo nominal model, the servo model only for an ideal one, every payload and sensor
+// effect. Bounds are physical ranges scaled
 // by the runs' commanded rates and cable lengths.
 std::vector<EffectCandidate> effect_candidates(const CraneModel& nominal,
                                                const std::vector<MeasuredRun>& runs);
 
-// Writes the parameter values (SI, one per param) into the model's fields.
+// Writes the parameter values (SI, one per param) into the model's fields; `servo_model` also
+// switches the model's actuators to its servos.
 void apply_effect(const EffectCandidate& c, std::span<const double> values, CraneModel& model);
 
 // The values the model's fields hold now, one per param (e.g. the nominal model's v_max).
