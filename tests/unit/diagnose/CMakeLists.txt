@@ -20,3 +20,15 @@ gtest_discover_tests(diagnosis_api_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(diagnosis_confusion confusion_matrix.cpp)
 target_link_libraries(diagnosis_confusion PRIVATE diagnosis_synthetic)
+
+# The closed loop: plans optimized on the nominal and on the calibrated model, flown on the true
+# crane. `diagnosis_closed_loop` prints the table behind scripts/closed_loop.sh.
+add_library(diagnosis_closed_loop_cases STATIC closed_loop.cpp)
+target_link_libraries(diagnosis_closed_loop_cases PUBLIC diagnosis_synthetic independent_crane_plans
+  swingfree::api)
+add_executable(diagnosis_closed_loop closed_loop_table.cpp)
+target_link_libraries(diagnosis_closed_loop PRIVATE diagnosis_closed_loop_cases)
+add_executable(diagnosis_closed_loop_tests closed_loop_test.cpp)
+target_link_libraries(diagnosis_closed_loop_tests PRIVATE diagnosis_closed_loop_cases
+  GTest::gtest_main)
+gtest_discover_tests(diagnosis_closed_loop_tests DISCOVERY_TIMEOUT 60)
