@@ -115,7 +115,7 @@ scenario_precompute_bad_grid() {
 }
 
 # The seed paper's story as a service job: runs flown on the servo crane, diagnosed against ideal
-# actuators, name the actuators' speed saturation.
+# actuators, name the servo model (its saturation, windup and creep).
 scenario_diagnosis_job() {
   local i=0 spec
   for spec in '{"slew": {"tp1": 1.7, "tp2": 1.9, "tf": 4.6, "dist": 40}, "luff": {"tp1": 1.8, "tp2": 1.7, "tf": 4.0, "dist": -30}}' \
@@ -140,7 +140,7 @@ scenario_diagnosis_job() {
   url=$(field .diagnosis_url)
   [[ "$url" == /v1/diagnoses/* ]] || fail "job has no diagnosis_url: $(body)"
   expect_status "$(request GET "$url")" 200 "GET diagnosis"
-  jq -e '.report.where.stage == "actuator" and (.report.verdict.effects | index("speed_saturation"))' \
+  jq -e '.report.where.stage == "actuator" and (.report.verdict.effects | index("servo_model"))' \
     "$WORK/body" > /dev/null || fail "verdict: $(jq -c '{where: .report.where, verdict: .report.verdict}' "$WORK/body")"
   # Cached: the same body answers 200 at once; it is not a maneuver.
   expect_status "$(request POST /v1/diagnoses --data-binary @"$WORK/diagnosis.json")" 200 "cached diagnosis"
