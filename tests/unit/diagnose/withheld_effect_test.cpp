@@ -110,6 +110,28 @@ TEST(WithheldEffectOnIdealActuators, SaturationIsTheDriveChainsRateLimit) {
   expect_recovered(w, r, runs, spec);
 }
 
+TEST(WithheldEffectOnIdealActuators, AServoCraneIsTheServoModelWithItsOwnLimits) {
+  // A crane with servos against ideal actuators: its slew saturates, winds up and creeps, which
+  // only the servo model reproduces. Its amplifier limits differ from the model's servo fields
+  // (+-10 V): they come from the data. Every run saturates the slew both ways.
+  const CraneModel nominal = paper_ideal_model();
+  testing::WithheldEffect w;
+  w.effect = EffectId::servo_model;
+  w.axis = Axis::slew;
+  w.truth = paper_servo_model();
+  w.truth.actuators.of(Axis::slew).v_max_V = 7.5;
+  w.truth.actuators.of(Axis::slew).v_min_V = -7.0;
+  w.values = {{"v_max", {7.5, 0.3}}, {"v_min", {-7.0, 0.3}}};
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = 23;
+  spec.min_peak_rate[0] = testing::saturating_peak_rate(w.truth, Axis::slew);
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
+  expect_recovered(w, r, runs, spec);
+  EXPECT_EQ(r.calibrated_model.actuators.model, ActuatorModel::servo);
+}
+
 TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
   const CraneModel nominal = paper_servo_model();
   CraneModel truth = nominal;
