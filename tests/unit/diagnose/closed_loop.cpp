@@ -63,6 +63,10 @@ std::vector<ClosedLoopCase> closed_loop_cases() {
                            11, [](CraneModel& m, SyntheticSpec&) {
                              m.actuators.of(Axis::slew).tau_s = 0.2;
                            }));
+  out.push_back(servo_case("transport_delay(slew)", "slew transport delay 0.2 s", 17,
+                           [](CraneModel& m, SyntheticSpec&) {
+                             m.effects.of(Axis::slew).transport_delay_s = 0.2;
+                           }));
   // Every run drives the slew past its saturated speed, 7.7 deg/s at these limits.
   out.push_back(servo_case("speed_saturation(slew)",
                            "slew amplifier limits +-6 V (nominal +-10 V)", 12,

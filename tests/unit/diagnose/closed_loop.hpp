@@ -52,10 +52,10 @@ struct ClosedLoopResult {
 // cable 1 m), with the request's default min_time options.
 ManeuverRequest paper_maneuver();
 
-// Single effects of each stage on the servo model (actuator: motor lag, speed saturation of the
-// slew; payload: cable length offset, swing damping; sensor: offset), and the paper's story: the
-// ideal-actuator model against the servo crane, with min_time and with the paper's residual
-// objective (Method 2, 4.7 s).
+// Single effects of each stage on the servo model (actuator: motor lag, transport delay, speed
+// saturation of the slew; payload: cable length offset, swing damping; sensor: offset), and the
+// paper's story: the ideal-actuator model against the servo crane, with min_time and with the
+// paper's residual objective (Method 2, 4.7 s).
 std::vector<ClosedLoopCase> closed_loop_cases();
 
 ClosedLoopResult run_closed_loop(const ClosedLoopCase& c);
