@@ -470,6 +470,16 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
   return best->plan;
 }
 
+// A maneuver is planned and judged on the load's swing, not on what the swing sensor reports:
+// the sensor's offset and delay change the readings, never the load, and a constant offset would
+// read as a swing that never ends.
+ManeuverRequest without_swing_sensor(ManeuverRequest r) {
+  r.model.effects.sensor_offset_tangential_rad = 0.0;
+  r.model.effects.sensor_offset_radial_rad = 0.0;
+  r.model.effects.sensor_delay_s = 0.0;
+  return r;
+}
+
 }  // namespace
 
 std::vector<ManeuverPlan> paper_seed_plans(const ManeuverRequest& r) {
@@ -493,13 +503,14 @@ std::vector<ManeuverPlan> paper_seed_plans(const ManeuverRequest& r) {
   return plans;
 }
 
-ManeuverResult optimize(const ManeuverRequest& r, const ProgressCallback& progress,
+ManeuverResult optimize(const ManeuverRequest& request, const ProgressCallback& progress,
                         const OptimizerSettings& settings) {
-  const std::vector<RequestIssue> issues = validate(r);
+  const std::vector<RequestIssue> issues = validate(request);
   if (!issues.empty()) {
     throw std::invalid_argument("invalid maneuver request: " + issues.front().field + ": " +
                                 issues.front().message);
   }
+  const ManeuverRequest r = without_swing_sensor(request);
   const auto t0 = std::chrono::steady_clock::now();
   Search search(r, progress, settings);
   ManeuverResult result;

@@ -23,9 +23,7 @@ struct ClosedLoopCase {
   SyntheticSpec spec{};      // the diagnosed runs
   ManeuverRequest request{};  // the maneuver (its model is replaced by nominal / calibrated)
   // Whether the nominal model's plan is expected to fail on the true crane. A sensor effect moves
-  // no load, so its nominal plan is as good there as on the nominal model; its calibrated plan is
-  // not judged: the optimizer scores the swing its model reports, a sensor offset included, which
-  // no maneuver takes out (the plan is infeasible on its own model).
+  // no load, so its nominal plan is as good there as on the nominal model.
   bool nominal_plan_fails{true};
   // Whether the request's objective holds the joints on target (min_time); the residual
   // objective scores the swing only.

@@ -2,7 +2,8 @@
 // and flown on the crane the runs came from (the independent engine with the effect) is
 // swing-free there, residual within 2 % of the swing peak and slew and luff held within 0.2 deg,
 // where the nominal model's plan is not. A sensor effect moves no load: the nominal plan is
-// swing-free on that crane already.
+// swing-free on that crane already, and the calibrated one too (the optimizer plans on the
+// load's swing, not the sensor's readings).
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -35,7 +36,6 @@ TEST_P(ClosedLoop, TheCalibratedModelsPlanIsSwingFreeOnTheTrueCrane) {
   EXPECT_EQ(swing_free(nominal, c.holds_joints), !c.nominal_plan_fails)
       << "nominal plan on the true crane: residual " << nominal.on_truth.residual_of_peak_pct
       << " %, held joints " << nominal.held_joint_error_deg() << " deg";
-  if (!c.nominal_plan_fails) return;  // a sensor effect (ClosedLoopCase::nominal_plan_fails)
   EXPECT_TRUE(calibrated.feasible);
   EXPECT_TRUE(swing_free(calibrated, c.holds_joints))
       << "calibrated plan on the true crane: residual " << calibrated.on_truth.residual_of_peak_pct

@@ -49,6 +49,25 @@ TEST(MinTime, PaperCaseWithDefaultOptionsBeatsThePaperAndTheYardstick) {
   EXPECT_LT(m.settle_time_s, res.duration_s + 2.01);
 }
 
+// A swing sensor's offset and delay change what the crane reports, not how the load swings: the
+// plan is the one without them, and it meets its tolerances (a constant offset would otherwise
+// read as a swing that never ends).
+TEST(MinTime, SwingSensorEffectsDoNotChangeThePlan) {
+  const ManeuverRequest plain = paper_min_time();
+  ManeuverRequest sensed = plain;
+  sensed.model.effects.sensor_offset_tangential_rad = deg_to_rad(1.0);
+  sensed.model.effects.sensor_offset_radial_rad = deg_to_rad(-1.5);
+  sensed.model.effects.sensor_delay_s = 0.05;
+  const ManeuverResult a = optimize(plain), b = optimize(sensed);
+  EXPECT_TRUE(b.solver.feasible) << b.solver.stop_reason;
+  EXPECT_EQ(a.duration_s, b.duration_s);
+  for (Axis axis : {Axis::slew, Axis::luff}) {
+    EXPECT_EQ(a.plan.of(axis).knots.knot_times_s(), b.plan.of(axis).knots.knot_times_s());
+    EXPECT_EQ(a.plan.of(axis).knots.knot_rates(), b.plan.of(axis).knots.knot_rates());
+  }
+  EXPECT_EQ(a.metrics_model.residual_of_peak_pct, b.metrics_model.residual_of_peak_pct);
+}
+
 TEST(MinTime, BangCoastBangMoreChainsNeverLengthenTheManeuver) {
   // The first chain runs the same with or without a second; from 5.1 s the second start's chain
   // ends in a shorter basin (docs/optimizer.md).
