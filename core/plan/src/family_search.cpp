@@ -241,9 +241,8 @@ class FamilySolve {
     const std::vector<double> pulls = family_.pulls(x);
     const int tail = 1 + static_cast<int>(pulls.size());
     residuals->resize(per_cable * static_cast<int>(cables_.size()) + tail);
-    // The continuation's pinned duration (shorten()); zero while none is pinned. The exact
-    // plan's duration: the flown one steps with the command sample grid, and a residual that
-    // steps has no slope for the solve to follow.
+    // The continuation's pinned duration (shorten()), on the family's continuous duration; zero
+    // while none is pinned.
     (*residuals)(residuals->size() - tail) =
         pinned_duration_s_
             ? kPinWeight * (family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) /
