@@ -81,6 +81,10 @@ std::optional<std::vector<double>> PulseFamily::second_seed(double fraction) con
 }
 
 std::vector<double> PulseFamily::seed_from(double fraction, bool planar_slew) const {
+  if (const auto made = seeds_.find({fraction, planar_slew}); made != seeds_.end()) {
+    layouts_[fraction] = made->second.second;
+    return made->second.first;
+  }
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
                         hoist.active ? fraction * hoist.speed_limit : 0.0};
@@ -126,7 +130,8 @@ std::vector<double> PulseFamily::seed_from(double fraction, bool planar_slew) co
     layout.push_back({static_cast<int>(runs.size()), drain.has_value()});
   }
   x.push_back(0.0);  // hold
-  layouts_[fraction] = std::move(layout);
+  layouts_[fraction] = layout;
+  seeds_[{fraction, planar_slew}] = {x, std::move(layout)};
   return x;
 }
 

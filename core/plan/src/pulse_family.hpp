@@ -53,6 +53,10 @@ class PulseFamily final : public SolveFamily {
   // The unknowns per active axis for each coast speed seeded: the optimum's pulse count depends
   // on the speed, and plan_at() decodes x in the layout its seed had.
   mutable std::map<double, std::vector<AxisLayout>> layouts_;
+  // Seeds made, by coast speed and kind (planar slew or not): the search seeds a coast speed
+  // again to decode in its layout, and a seed's drain spikes take servo integrations.
+  mutable std::map<std::pair<double, bool>, std::pair<std::vector<double>, std::vector<AxisLayout>>>
+      seeds_;
   DrainSpikes drains_;
 };
 
