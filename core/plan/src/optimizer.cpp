@@ -32,7 +32,7 @@ constexpr nlopt_algorithm kLocalAlgorithm = NLOPT_LN_BOBYQA;
 constexpr double kResidualFtolRel = 1e-4;
 constexpr double kMinTimeFtolRel = 1e-6;
 // min_time stops trying further families once a feasible plan is within this factor of the
-// reference duration (the speed-limited optimum).
+// reference duration (the speed-limited optimum), or within the duration yardstick Y.
 constexpr double kCloseToReference = 1.05;
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
@@ -430,7 +430,9 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
 // the plan closest to feasible. A feasible plan within kCloseToReference of the reference
-// duration ends the search, since no family can do much better.
+// duration ends the search, since no family can do much better; so does one within the
+// yardstick Y, the workspace's target: the next family costs about as much again and, over the
+// workspace sweep, shortened 9 of 200 such plans by 0.5-10 % (docs/optimizer.md).
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
                            const OptimizerSettings& settings, double reference_s,
                            SolverInfo* info) {
@@ -456,7 +458,10 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
       best = std::move(out);
       best_basis = basis;
     }
-    if (best->feasible && best->plan.duration_s() <= kCloseToReference * reference_s) break;
+    if (best->feasible && (best->plan.duration_s() <= kCloseToReference * reference_s ||
+                           best->plan.duration_s() <= duration_yardstick_s(r))) {
+      break;
+    }
   }
   if (!best) {
     info->stop_reason = "cancelled or evaluation budget reached";
