@@ -2,7 +2,8 @@
 // of trapezoidal pulses at the coast speed, each with its start and end time as unknowns (the
 // ramps centred on them), then one hold after the last axis' end. Seeded from the speed-limited
 // optimum of the linear pendulum (reference_duration.hpp) at that coast speed, with the
-// dead-zone shortfall added to the travel; the hoist, which does not swing the payload, is one
+// dead-zone shortfall added to the travel, and a moving slew also from the planar pendulum's
+// pulse train (slew_pulse_train.hpp); the hoist, which does not swing the payload, is one
 // pulse. An axis whose servo would end its pulses with a position error beyond its rest band
 // gets drain spikes (drain_spike.hpp).
 #pragma once
