@@ -1,6 +1,7 @@
 #include "diagnosis_html.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -30,17 +31,29 @@ std::string escape(const std::string& s) {
 }
 
 // One channel's signal in user units (deg, or m for the hoist).
-std::vector<double> channel_values(int channel, const std::array<std::vector<double>, kAxisCount>& joint,
+std::vector<double> channel_values(int channel,
+                                   const std::array<std::vector<double>, kAxisCount>& joint,
                                    const std::vector<double>& e1, const std::vector<double>& e2) {
   const std::vector<double>& v = channel < kAxisCount ? joint[channel] : (channel == 3 ? e1 : e2);
   std::vector<double> out(v);
-  if (channel != 2) std::transform(out.begin(), out.end(), out.begin(), [](double x) { return rad_to_deg(x); });
+  if (channel != 2) {
+    std::transform(out.begin(), out.end(), out.begin(), [](double x) { return rad_to_deg(x); });
+  }
   return out;
 }
 
-PlotFigure run_figure(const MeasuredRun& run, const RunSignals& nominal, const RunSignals& calibrated) {
+std::vector<double> measured_values(int channel, const MeasuredRun& run) {
+  return channel_values(channel, run.joint, run.swing_tangential_rad, run.swing_radial_rad);
+}
+
+std::vector<double> signal_values(int channel, const RunSignals& s) {
+  return channel_values(channel, s.joint, s.swing_tangential_rad, s.swing_radial_rad);
+}
+
+PlotFigure run_figure(const MeasuredRun& run, const RunSignals& nominal,
+                      const RunSignals& calibrated, const std::string& title) {
   PlotFigure fig;
-  fig.title = "run " + run.name + ": measured, nominal and calibrated";
+  fig.title = title;
   fig.x_label = "t (s)";
   std::vector<double> t(run.size());
   for (std::size_t k = 0; k < t.size(); ++k) t[k] = k / run.sample_hz;
@@ -49,22 +62,62 @@ PlotFigure run_figure(const MeasuredRun& run, const RunSignals& nominal, const R
     PlotPanel p;
     p.title = channel_name(ch);
     p.y_label = c == 2 ? "cable (m)" : std::string(channel_name(ch)) + " (deg)";
-    p.series.push_back({"measured", "#222222",
-                        t, channel_values(c, run.joint, run.swing_tangential_rad, run.swing_radial_rad)});
+    p.series.push_back({"measured", "#222222", t, measured_values(c, run)});
     if (nominal.completed) {
-      p.series.push_back({"nominal", "#d62728", t,
-                          channel_values(c, nominal.joint, nominal.swing_tangential_rad,
-                                         nominal.swing_radial_rad),
-                          true});
+      p.series.push_back({"nominal", "#d62728", t, signal_values(c, nominal), true});
     }
     if (calibrated.completed) {
-      p.series.push_back({"calibrated", "#1f77b4", t,
-                          channel_values(c, calibrated.joint, calibrated.swing_tangential_rad,
-                                         calibrated.swing_radial_rad)});
+      p.series.push_back({"calibrated", "#1f77b4", t, signal_values(c, calibrated)});
     }
     fig.panels.push_back(std::move(p));
   }
   return fig;
+}
+
+// RMS of a model's signal minus the measured one (user units), or NaN if the simulation failed.
+double rms_error(const std::vector<double>& model, const std::vector<double>& measured) {
+  if (model.size() != measured.size() || model.empty()) return std::nan("");
+  double sse = 0.0;
+  for (std::size_t k = 0; k < model.size(); ++k) sse += std::pow(model[k] - measured[k], 2);
+  return std::sqrt(sse / model.size());
+}
+
+// The held-out run's errors per channel: what the plot above it shows, in numbers.
+void write_heldout_errors(std::ostream& out, const MeasuredRun& run, const RunSignals& nominal,
+                          const RunSignals& calibrated) {
+  out << "<table class=\"heldout\"><tr><th>channel</th><th>RMS nominal − measured</th>"
+         "<th>RMS calibrated − measured</th></tr>\n";
+  for (int c = 0; c < 5; ++c) {
+    const std::vector<double> measured = measured_values(c, run);
+    const char* unit = c == 2 ? " m" : " deg";
+    out << "<tr><td>" << channel_name(static_cast<Channel>(c)) << "</td><td>"
+        << fmt("%.4g", nominal.completed ? rms_error(signal_values(c, nominal), measured)
+                                         : std::nan(""))
+        << unit << "</td><td>"
+        << fmt("%.4g", calibrated.completed ? rms_error(signal_values(c, calibrated), measured)
+                                            : std::nan(""))
+        << unit << "</td></tr>\n";
+  }
+  out << "</table>\n";
+}
+
+// The first held-out run against the nominal model and the model its split calibrated without it.
+void write_heldout_run(std::ostream& out, const DiagnosisReport& report,
+                       const std::vector<MeasuredRun>& runs, const CraneModel& nominal) {
+  const auto fold = std::find_if(report.folds.begin(), report.folds.end(),
+                                 [](const HeldOutFold& f) { return !f.heldout_runs.empty(); });
+  if (fold == report.folds.end()) return;
+  const MeasuredRun& run = runs[fold->heldout_runs.front()];
+  const RunSignals nominal_signals = simulate_signals(nominal, run);
+  const RunSignals calibrated_signals = simulate_signals(fold->calibrated_model, run);
+  out << "<h2 id=\"heldout-run\">Held-out run " << escape(run.name) << "</h2>\n<p>Measured, "
+      << "nominal and calibrated; the calibrated model is the one fitted on the "
+      << runs.size() - fold->heldout_runs.size() << " other runs, without " << escape(run.name)
+      << ".</p>\n";
+  write_svg(out, run_figure(run, nominal_signals, calibrated_signals,
+                            "held-out run " + run.name + ": measured, nominal and calibrated"));
+  out << "\n";
+  write_heldout_errors(out, run, nominal_signals, calibrated_signals);
 }
 
 // The localization as a table: rows stage x channel, columns phases, cells shaded by share.
@@ -122,10 +175,13 @@ void write_diagnosis_html(std::ostream& out, const DiagnosisReport& report,
   write_heat_map(out, report.nominal, "Localization of the gap: nominal model");
   write_heat_map(out, report.calibrated, "Remainder: calibrated model");
   write_candidates(out, report);
-  out << "<h2>Signals</h2>\n";
+  write_heldout_run(out, report, runs, nominal);
+  out << "<h2>Signals, in sample</h2>\n<p>Every run against the calibrated model fitted on all "
+         "runs.</p>\n";
   for (const MeasuredRun& run : runs) {
     write_svg(out, run_figure(run, simulate_signals(nominal, run),
-                              simulate_signals(report.calibrated_model, run)));
+                              simulate_signals(report.calibrated_model, run),
+                              "run " + run.name + ": measured, nominal and calibrated"));
     out << "\n";
   }
   out << "</body></html>\n";

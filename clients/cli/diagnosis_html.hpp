@@ -1,6 +1,8 @@
-// The HTML report of `swingfree diagnose`: per run, the measured, nominal and calibrated signals
-// of every channel (inline SVG plots); the localization heat map of the nominal and calibrated
-// models; the candidate ranking. A single self-contained file.
+// The HTML report of `swingfree diagnose`: the localization heat map of the nominal and calibrated
+// models; the candidate ranking; a held-out run's measured, nominal and calibrated signals of
+// every channel (the calibrated model of its split, fitted without it) with their RMS errors;
+// per run, the same signals against the model fitted on every run (inline SVG plots). A single
+// self-contained file.
 #pragma once
 
 #include <ostream>

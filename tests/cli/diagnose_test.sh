@@ -45,6 +45,36 @@ case $scenario in
     delay=$(jq '.effects.drive.slew.transport_delay' calibrated.json)
     near "$delay" 0.2 1e-8 || fail "calibrated transport_delay $delay, truth 0.2"
     grep -q "<svg" report.html || fail "html has no plot"
+    # The HTML's held-out run is run2.csv, against the model its split fitted on the other two
+    # runs: five channel panels, each with measured, nominal and calibrated signals.
+    grep -q '<h2 id="heldout-run">Held-out run run2.csv</h2>' report.html \
+        || fail "html names no held-out run2.csv"
+    grep -q "fitted on the 2 other runs, without run2.csv" report.html \
+        || fail "html does not say what the held-out model was fitted on"
+    heldout_svg=$(awk '/id="heldout-run"/ { on = 1 } on && /<\/svg>/ { print; exit } on' \
+                      report.html)
+    for series in measured nominal calibrated; do
+      [[ $(grep -c ">$series</text>" <<< "$heldout_svg") == 5 ]] \
+          || fail "held-out plot lacks $series in some of its 5 panels"
+    done
+    # Its RMS errors per channel: the nominal model misses the delayed slew by degrees, the model
+    # fitted without run2 (the same simulator, the delay found to 1e-8 s) by the CSV's rounding.
+    row() { grep -o "<tr><td>$1</td><td>[^<]* deg</td><td>[^<]* deg</td></tr>" report.html \
+                | sed -E 's/<[^>]*>/ /g; s/deg//g'; }
+    read -r _ nominal_slew calibrated_slew <<< "$(row slew)"
+    read -r _ nominal_swing calibrated_swing <<< "$(row swing_tangential)"
+    awk -v n="$nominal_slew" -v c="$calibrated_slew" 'BEGIN { exit !(n > 0.5 && c < 1e-3) }' \
+        || fail "held-out slew RMS: nominal $nominal_slew, calibrated $calibrated_slew"
+    awk -v n="$nominal_swing" -v c="$calibrated_swing" 'BEGIN { exit !(n > 0.1 && c < 1e-3) }' \
+        || fail "held-out swing RMS: nominal $nominal_swing, calibrated $calibrated_swing"
+    # The localization table: 7 stage x channel rows of 4 phases each, the slew actuator's cells
+    # holding most of the nominal gap (the summary's "gap lies in the slew actuator").
+    nominal_map=$(awk '/Localization of the gap: nominal model/ { on = 1 }
+                       on; on && /<\/table>/ { exit }' report.html)
+    [[ $(grep -c '^<tr><td>' <<< "$nominal_map") == 7 ]] || fail "localization table rows"
+    slew_pct=$(grep -o '<tr><td>actuator</td><td>slew</td>.*' <<< "$nominal_map" \
+                 | grep -o '[0-9.]* %' | awk '{ s += $1 } END { print s }')
+    awk -v s="$slew_pct" 'BEGIN { exit !(s > 50) }' || fail "slew actuator share $slew_pct %"
     # The calibrated model simulates the held-out run like the truth: every row, every column.
     # Two things separate them: the CSVs' 9 significant digits (allowed: five units of the ninth
     # digit of each column's largest value), and the fitted delay's error, up to the 1e-8 s

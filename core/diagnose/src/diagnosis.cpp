@@ -178,6 +178,9 @@ class Diagnoser {
   DiagnosisReport finish_report(DiagnosisReport report, double before, double current,
                                 double excess_before) {
     report.calibrated_model = verdict().model;
+    for (std::size_t f = 0; f < folds_.size(); ++f) {
+      report.folds.push_back({folds_[f].test, tracks_[f + 1].model});
+    }
     report.heldout_rms_after_rad = current;
     report.heldout_shrink_pct = shrink_pct(before, current);
     report.unexplained_pct =

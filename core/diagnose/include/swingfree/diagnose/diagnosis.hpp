@@ -84,6 +84,13 @@ struct CandidateScore {
   std::string fit_status;      // NLopt's stopping reason of the all-runs fit
 };
 
+// One held-out split: the runs it scores and the model that predicts them, the nominal plus what
+// the split's own selection chose and fitted on its training runs alone.
+struct HeldOutFold {
+  std::vector<std::size_t> heldout_runs;
+  CraneModel calibrated_model{};
+};
+
 // Everything diagnose finds; api/diagnosis_json.hpp puts it on the wire.
 struct DiagnosisReport {
   StageAnalysis nominal{};      // stage analysis of the nominal model on every run
@@ -92,6 +99,7 @@ struct DiagnosisReport {
   std::vector<CandidateScore> selected;    // kept by forward selection, in order
   CraneModel calibrated_model{};           // nominal + the selected effects (all-runs fits)
   std::vector<std::size_t> heldout_runs;   // indices of the runs that were scored held out
+  std::vector<HeldOutFold> folds;          // per split, the model behind its held-out figures
   bool leave_one_out{true};
   double noise_rms_rad{0.0};               // estimated swing sensor noise
   double heldout_rms_before_rad{0.0};      // headline: nominal model, held-out full chain
