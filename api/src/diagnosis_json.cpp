@@ -178,7 +178,9 @@ json diagnosis_report_json(const DiagnosisReport& r, const std::vector<MeasuredR
         {"heldout_shrink_pct", r.heldout_shrink_pct},
         {"unexplained_pct", r.unexplained_pct},
         {"unexplained", r.unexplained},
-        {"unexplained_where", r.unexplained ? cell_json(r.unexplained_where) : json(nullptr)}}},
+        {"unexplained_where", r.unexplained ? cell_json(r.unexplained_where) : json(nullptr)},
+        {"free_swing_off_mode_deg", deg(r.free_swing_off_mode_rad)},
+        {"free_swing_mode_missing", r.free_swing_mode_missing}}},
       {"remainder",
        {{"where", cell_json(r.calibrated.where())},
         {"localization", localization_json(r.calibrated)}}},
@@ -220,6 +222,12 @@ std::string diagnosis_summary(const DiagnosisReport& r) {
     s += "; unexplained: " + format("%.0f", r.unexplained_pct) +
          " % of the gap above the noise remains, in " + where_text(r.unexplained_where) +
          ", beyond what these effects can be";
+    if (r.free_swing_mode_missing) {
+      s += "; after the commands end the swing keeps " +
+           format("%.3g°", deg(r.free_swing_off_mode_rad)) +
+           " RMS of a motion the model's pendulum does not have (noise " +
+           format("%.3g°", deg(r.noise_rms_rad)) + ")";
+    }
   } else if (r.unexplained_pct >= 20.0) {
     s += "; " + format("%.0f", r.unexplained_pct) + " % of the gap above the noise remains, in " +
          where_text(r.calibrated.where());

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "diagnosis_fit.hpp"
+#include "diagnosis_free_swing.hpp"
 #include "diagnosis_track.hpp"
 
 namespace swingfree {
@@ -192,11 +193,46 @@ class Diagnoser {
     // not an unexplained gap, whatever its share of a small gap.
     const bool large_remainder = report.unexplained_pct >= options_.max_unexplained_pct &&
                                  gap_significant(excess_rms(current, noise_));
+    report.free_swing_off_mode_rad = heldout_free_swing_off_mode();
+    // A mode the calibrated model lacks swings on after the commands end.
+    report.free_swing_mode_missing =
+        gap_significant(excess_rms(report.free_swing_off_mode_rad, noise_));
+    const bool foreign_mode = report.free_swing_mode_missing;
     report.unexplained = report.significant_gap &&
-                         (report.selected.empty() || large_remainder ||
+                         (report.selected.empty() || large_remainder || foreign_mode ||
                           std::any_of(report.selected.begin(), report.selected.end(), on_a_bound));
-    if (report.unexplained) report.unexplained_where = report.calibrated.where();
+    if (report.unexplained) {
+      report.unexplained_where = foreign_mode && !large_remainder
+                                     ? largest_free_swing_cell(report.calibrated)
+                                     : report.calibrated.where();
+    }
     return report;
+  }
+
+  // RMS of the held-out runs' free-swing remainder off the mode of their fold's model.
+  double heldout_free_swing_off_mode() const {
+    detail::FreeSwingRemainder sum;
+    for (std::size_t f = 0; f < folds_.size(); ++f) {
+      for (std::size_t i : folds_[f].test) {
+        const detail::FreeSwingRemainder r =
+            detail::free_swing_remainder(tracks_[f + 1].model, runs_[i]);
+        sum.sse_rad2 += r.sse_rad2;
+        sum.count += r.count;
+      }
+    }
+    return sum.count == 0 ? 0.0 : std::sqrt(sum.sse_rad2 / sum.count);
+  }
+
+  // Where the free-swing test looks: the payload stage after the commands end, its larger channel.
+  static GapCell largest_free_swing_cell(const StageAnalysis& a) {
+    GapCell best;
+    best.stage = Stage::payload;
+    best.channel = Channel::swing_tangential;
+    best.phase = Phase::residual;
+    for (const GapCell& c : a.cells) {
+      if (c.stage == Stage::payload && c.phase == Phase::residual && c.share > best.share) best = c;
+    }
+    return best;
   }
 
   // Held-out RMS of each fold's model (plus, when given, the fold's candidate) on its test runs.

@@ -27,12 +27,6 @@ double active_end_s(const RateProfile& p) {
   return 0.0;
 }
 
-double commands_end_s(const JointCommands& c) {
-  double end = 0.0;
-  for (const RateProfile& p : c.axis) end = std::max(end, active_end_s(p));
-  return end;
-}
-
 // Per-run intermediate signals of the analysis.
 struct RunParts {
   std::array<std::vector<double>, kSwingChannels> replay_measured;  // swing on measured joints
@@ -141,6 +135,12 @@ const char* phase_name(Phase p) {
 }
 
 Channel axis_channel(Axis a) { return static_cast<Channel>(static_cast<int>(a)); }
+
+double commands_end_s(const JointCommands& c) {
+  double end = 0.0;
+  for (const RateProfile& p : c.axis) end = std::max(end, active_end_s(p));
+  return end;
+}
 
 std::vector<Phase> command_phases(const RateProfile& profile, double end_s, double sample_hz,
                                   std::size_t n) {

@@ -9,6 +9,7 @@ add_executable(diagnose_tests
   diagnosis_stages_test.cpp
   withheld_effect_test.cpp
   heldout_figures_test.cpp
+  outside_library_test.cpp
 )
 target_link_libraries(diagnose_tests PRIVATE diagnosis_synthetic GTest::gtest_main)
 gtest_discover_tests(diagnose_tests DISCOVERY_TIMEOUT 60)

@@ -81,7 +81,8 @@ void print_case(const DiagnosisCase& c, const DiagnosisReport& r, bool right, do
       std::printf(" %s=%.4g", s.candidate.params[i].name.c_str(), s.values[i]);
     }
   }
-  std::printf(" ]\n");
+  std::printf(" | free swing off the model's mode %.3f deg ]\n",
+              rad_to_deg(r.free_swing_off_mode_rad));
   std::fflush(stdout);
 }
 

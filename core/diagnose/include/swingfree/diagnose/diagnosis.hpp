@@ -10,7 +10,8 @@
 // folds' choices predict their held-out runs on the full chain (commands -> swing), which is the
 // held-out figure: no fit behind it saw the run; (4) the verdict's choice is kept while that
 // figure shrinks significantly, up to max_effects; (5) what the selected effects leave is
-// "unexplained" when it is large or a fit sits on its bounds.
+// "unexplained" when it is large, a fit sits on its bounds, or the free swing after the commands
+// keeps a motion the calibrated model's pendulum does not have.
 #pragma once
 
 #include <cstddef>
@@ -108,8 +109,17 @@ struct DiagnosisReport {
   // Share (%) of the gap above the noise that the selected effects leave unexplained.
   double unexplained_pct{0.0};
   bool significant_gap{false};
-  // The gap is not (fully) explained by the library (DiagnosisOptions::max_unexplained_pct);
-  // unexplained_where is the largest cell of what remains with the selected effects.
+  // RMS over the held-out runs (each with its fold's model) of the payload-stage remainder in the
+  // free swing after the commands end, less what the model's own pendulum mode can take
+  // (amplitude, phase, a small delay, an offset): above the noise, a mode the model lacks.
+  double free_swing_off_mode_rad{0.0};
+  // ... and it is a significant gap of its own (the test of significant_gap): the verdict is then
+  // unexplained, in the payload stage after the commands end.
+  bool free_swing_mode_missing{false};
+  // The gap is not (fully) explained by the library (DiagnosisOptions::max_unexplained_pct,
+  // free_swing_mode_missing); unexplained_where is the largest cell of what remains with the
+  // selected effects (of the payload stage after the commands end when only the free swing's
+  // test finds the remainder).
   bool unexplained{false};
   GapCell unexplained_where{};
 };

@@ -44,6 +44,9 @@ Channel axis_channel(Axis a);
 std::vector<Phase> command_phases(const RateProfile& profile, double end_s, double sample_hz,
                                   std::size_t n);
 
+// Time after which every command of the run stays zero (s).
+double commands_end_s(const JointCommands& commands);
+
 // The axis whose command phases the swing channels are classified by: the moving axis whose
 // command ends last (the first such axis on a tie); slew when no axis moves.
 Axis primary_axis(const JointCommands& commands);
