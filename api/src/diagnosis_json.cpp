@@ -176,6 +176,8 @@ json diagnosis_report_json(const DiagnosisReport& r, const std::vector<MeasuredR
         {"heldout_rms_before_deg", deg(r.heldout_rms_before_rad)},
         {"heldout_rms_after_deg", deg(r.heldout_rms_after_rad)},
         {"heldout_shrink_pct", r.heldout_shrink_pct},
+        {"heldout_joint_rms_before_floors", r.heldout_joint_rms_before_floors},
+        {"heldout_joint_rms_after_floors", r.heldout_joint_rms_after_floors},
         {"unexplained_pct", r.unexplained_pct},
         {"unexplained", r.unexplained},
         {"unexplained_where", r.unexplained ? cell_json(r.unexplained_where) : json(nullptr)},

@@ -47,14 +47,23 @@ double shrink_pct(double before, double after) {
   return before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0;
 }
 
-double pooled_rms(const std::vector<detail::SwingError>& errors) {
-  double sse = 0.0;
-  std::size_t n = 0;
+// A held-out error: the swing's RMS and the joints' RMS in units of their floors.
+struct Gap {
+  double swing_rad{0.0};
+  double joint_floors{0.0};
+};
+
+double rms(const detail::RunLoss& l) { return l.count == 0 ? 0.0 : std::sqrt(l.sse / l.count); }
+
+Gap pooled_rms(const std::vector<detail::ChainError>& errors) {
+  detail::ChainError sum;
   for (const auto& e : errors) {
-    sse += e.sse;
-    n += e.count;
+    sum.swing.sse += e.swing.sse;
+    sum.swing.count += e.swing.count;
+    sum.joint_floors.sse += e.joint_floors.sse;
+    sum.joint_floors.count += e.joint_floors.count;
   }
-  return n == 0 ? 0.0 : std::sqrt(sse / n);
+  return {rms(sum.swing), rms(sum.joint_floors)};
 }
 
 // A fitted parameter that the runs pin down at (within 1 % of its range of) a bound of its
@@ -105,11 +114,11 @@ class Diagnoser {
     tracks_.push_back(detail::make_track(data_, nominal_, all));
     for (const Fold& f : folds_) tracks_.push_back(detail::make_track(data_, nominal_, f.train));
 
-    const double before = heldout_rms();
-    report.heldout_rms_before_rad = before;
-    const double excess_before = excess_rms(before, noise_);
-    report.significant_gap = gap_significant(excess_before);
-    double current = before;
+    const Gap before = heldout_rms();
+    report.heldout_rms_before_rad = before.swing_rad;
+    report.heldout_joint_rms_before_floors = before.joint_floors;
+    report.significant_gap = gap_significant(before);
+    Gap current = before;
     const int rounds = report.significant_gap ? options_.max_effects : 1;
     rounds_ = rounds;
     // An effect that is not significant alone is kept on trial for one round: two effects of one
@@ -124,10 +133,10 @@ class Diagnoser {
       if (!report.significant_gap) break;
       // The procedure's held-out figure: each fold scored with its own selection.
       CandidateScore best = scores.front();
-      const double after = heldout_rms(&fold_best);
-      best.heldout_rms_before_rad = current;
-      best.heldout_rms_after_rad = after;
-      best.shrink_pct = shrink_pct(current, after);
+      const Gap after = heldout_rms(&fold_best);
+      best.heldout_rms_before_rad = current.swing_rad;
+      best.heldout_rms_after_rad = after.swing_rad;
+      best.shrink_pct = shrink_pct(current.swing_rad, after.swing_rad);
       best.confidence = fold_agreement(best, fold_best);
       best.significant = significant(trial ? trial->rms_before : current, after);
       if (!best.significant && (trial || round_ + 1 >= rounds)) break;
@@ -140,7 +149,7 @@ class Diagnoser {
       keep(best, fold_best);
       current = after;
       // Nothing left above the noise: no further effect could be told from it.
-      if (!gap_significant(excess_rms(current, noise_))) break;
+      if (!gap_significant(current)) break;
     }
     // A trial that no second effect confirmed is dropped.
     if (trial) {
@@ -148,14 +157,14 @@ class Diagnoser {
       current = trial->rms_before;
     }
     report.selected = verdict().selected;
-    return finish_report(std::move(report), before, current, excess_before);
+    return finish_report(std::move(report), before, current);
   }
 
  private:
   // The state before an effect kept on trial.
   struct Trial {
     std::vector<detail::Track> tracks;
-    double rms_before;
+    Gap rms_before;
   };
 
   detail::Track& verdict() { return tracks_.front(); }
@@ -176,27 +185,25 @@ class Diagnoser {
     return report;
   }
 
-  DiagnosisReport finish_report(DiagnosisReport report, double before, double current,
-                                double excess_before) {
+  DiagnosisReport finish_report(DiagnosisReport report, Gap before, Gap current) {
     report.calibrated_model = verdict().model;
     for (std::size_t f = 0; f < folds_.size(); ++f) {
       report.folds.push_back({folds_[f].test, tracks_[f + 1].model});
     }
-    report.heldout_rms_after_rad = current;
-    report.heldout_shrink_pct = shrink_pct(before, current);
-    report.unexplained_pct =
-        report.significant_gap ? 100.0 * std::min(1.0, excess_rms(current, noise_) / excess_before)
-                               : 0.0;
+    report.heldout_rms_after_rad = current.swing_rad;
+    report.heldout_joint_rms_after_floors = current.joint_floors;
+    report.heldout_shrink_pct = shrink_pct(before.swing_rad, current.swing_rad);
+    report.unexplained_pct = report.significant_gap ? unexplained_pct(before, current) : 0.0;
     tell("stage analysis of the calibrated model", 0.99);
     report.calibrated = analyze_stages(report.calibrated_model, runs_);
     // A remainder that cannot be told from the noise (the test that ends forward selection) is
     // not an unexplained gap, whatever its share of a small gap.
     const bool large_remainder = report.unexplained_pct >= options_.max_unexplained_pct &&
-                                 gap_significant(excess_rms(current, noise_));
+                                 gap_significant(current);
     report.free_swing_off_mode_rad = heldout_free_swing_off_mode();
     // A mode the calibrated model lacks swings on after the commands end.
     report.free_swing_mode_missing =
-        gap_significant(excess_rms(report.free_swing_off_mode_rad, noise_));
+        swing_gap_significant(excess_rms(report.free_swing_off_mode_rad, noise_));
     const bool foreign_mode = report.free_swing_mode_missing;
     report.unexplained = report.significant_gap &&
                          (report.selected.empty() || large_remainder || foreign_mode ||
@@ -236,12 +243,12 @@ class Diagnoser {
   }
 
   // Held-out RMS of each fold's model (plus, when given, the fold's candidate) on its test runs.
-  double heldout_rms(const std::vector<CandidateScore>* fold_add = nullptr) const {
-    std::vector<detail::SwingError> errors;
+  Gap heldout_rms(const std::vector<CandidateScore>* fold_add = nullptr) const {
+    std::vector<detail::ChainError> errors;
     for (std::size_t f = 0; f < folds_.size(); ++f) {
       CraneModel m = tracks_[f + 1].model;
       if (fold_add != nullptr) apply_effect((*fold_add)[f].group, (*fold_add)[f].group_values, m);
-      for (std::size_t i : folds_[f].test) errors.push_back(detail::full_chain_error(m, runs_[i]));
+      for (std::size_t i : folds_[f].test) errors.push_back(detail::full_chain_error(data_, m, i));
     }
     return pooled_rms(errors);
   }
@@ -273,7 +280,7 @@ class Diagnoser {
   // Held-out figures of the verdict's best few candidates, each fitted per fold on the fold's
   // training runs (a figure of the candidate, given that it was chosen), and their confidence:
   // on how many held-out runs each removes the largest share of the gap.
-  void score_candidates(std::vector<CandidateScore>& scores, double before) {
+  void score_candidates(std::vector<CandidateScore>& scores, Gap before) {
     const std::size_t scored = std::min<std::size_t>(scores.size(), std::max(1, budget_.full_fits));
     std::vector<std::vector<double>> removed(scored, std::vector<double>(runs_.size(), 0.0));
     for (std::size_t j = 0; j < scored; ++j) {
@@ -296,8 +303,8 @@ class Diagnoser {
     for (std::size_t j = 0; j < scored; ++j) scores[j].confidence = wins[j] / std::max<std::size_t>(1, tested);
   }
 
-  void score_candidate(CandidateScore& s, double before, std::vector<double>& removed_per_run) {
-    std::vector<detail::SwingError> errors;
+  void score_candidate(CandidateScore& s, Gap before, std::vector<double>& removed_per_run) {
+    std::vector<detail::ChainError> errors;
     double stage_before = 0.0, stage_after = 0.0;
     for (std::size_t f = 0; f < folds_.size(); ++f) {
       const detail::Track& t = tracks_[f + 1];
@@ -311,15 +318,16 @@ class Diagnoser {
         stage_before += share * b;
         stage_after += share * a;
         removed_per_run[i] = detail::removed_pct(share, b, a);
-        errors.push_back(detail::full_chain_error(m, runs_[i]));
+        errors.push_back(detail::full_chain_error(data_, m, i));
       }
     }
     s.heldout_gap_removed_pct = detail::removed_pct(1.0, stage_before, stage_after);
     s.heldout_scored = true;
-    s.heldout_rms_before_rad = before;
-    s.heldout_rms_after_rad = pooled_rms(errors);
-    s.shrink_pct = shrink_pct(before, s.heldout_rms_after_rad);
-    s.significant = significant(before, s.heldout_rms_after_rad);
+    const Gap after = pooled_rms(errors);
+    s.heldout_rms_before_rad = before.swing_rad;
+    s.heldout_rms_after_rad = after.swing_rad;
+    s.shrink_pct = shrink_pct(before.swing_rad, after.swing_rad);
+    s.significant = significant(before, after);
   }
 
   // Fold f's full fit of a candidate: from its own screening when it got one there, else fitted
@@ -360,14 +368,46 @@ class Diagnoser {
     for (std::size_t f = 0; f < folds_.size(); ++f) detail::keep_on_track(fold_best[f], tracks_[f + 1]);
   }
 
-  bool significant(double before, double after) const {
-    const double excess_shrink = shrink_pct(excess_rms(before, noise_), excess_rms(after, noise_));
+  // An effect is significant when it shrinks a significant gap of the swing or of the joints (in
+  // units of their floors, a noise of 1) by the held-out test.
+  bool significant(Gap before, Gap after) const {
+    const bool swing = swing_gap_significant(excess_rms(before.swing_rad, noise_)) &&
+                       shrinks(before.swing_rad, after.swing_rad, noise_);
+    const bool joints = joint_gap_significant(before.joint_floors) &&
+                        shrinks(before.joint_floors, after.joint_floors, 1.0);
+    return swing || joints;
+  }
+
+  bool shrinks(double before, double after, double noise) const {
+    const double excess_shrink = shrink_pct(excess_rms(before, noise), excess_rms(after, noise));
     return shrink_pct(before, after) >= options_.min_shrink_pct &&
            excess_shrink >= options_.min_excess_shrink_pct;
   }
 
-  bool gap_significant(double excess_rad) const {
+  bool gap_significant(Gap g) const {
+    return swing_gap_significant(excess_rms(g.swing_rad, noise_)) ||
+           joint_gap_significant(g.joint_floors);
+  }
+
+  bool swing_gap_significant(double excess_rad) const {
     return excess_rad > options_.min_gap_noise_factor * noise_ && excess_rad > options_.min_gap_rad;
+  }
+
+  bool joint_gap_significant(double rms_floors) const {
+    return excess_rms(rms_floors, 1.0) > options_.min_gap_noise_factor;
+  }
+
+  // The largest share (%) of a channel's significant gap above its noise that `after` leaves.
+  double unexplained_pct(Gap before, Gap after) const {
+    double share = 0.0;
+    if (swing_gap_significant(excess_rms(before.swing_rad, noise_))) {
+      share = excess_rms(after.swing_rad, noise_) / excess_rms(before.swing_rad, noise_);
+    }
+    if (joint_gap_significant(before.joint_floors)) {
+      share = std::max(share, excess_rms(after.joint_floors, 1.0) /
+                                  excess_rms(before.joint_floors, 1.0));
+    }
+    return 100.0 * std::min(1.0, share);
   }
 
   void tell(const std::string& step, double fraction) const {

@@ -66,7 +66,10 @@ DiagnosisData make_diagnosis_data(const std::vector<MeasuredRun>& runs) {
   DiagnosisData d;
   d.runs = &runs;
   d.motion.reserve(runs.size());
-  for (const MeasuredRun& r : runs) d.motion.push_back(smoothed_motion(r));
+  for (const MeasuredRun& r : runs) {
+    d.motion.push_back(smoothed_motion(r));
+    d.joint_floor.push_back(joint_floor_rms_si(r));
+  }
   return d;
 }
 
@@ -241,18 +244,26 @@ std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel&
   return out;
 }
 
-SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run) {
-  SwingError e;
-  e.count = 2 * run.size();
-  const RunSignals s = simulate_signals(model, run);
+ChainError full_chain_error(const DiagnosisData& data, const CraneModel& model, std::size_t run) {
+  const MeasuredRun& r = (*data.runs)[run];
+  const std::array<double, kAxisCount>& floor = data.joint_floor[run];
+  ChainError e;
+  e.swing.count = 2 * r.size();
+  for (double f : floor) e.joint_floors.count += f > 0.0 ? r.size() : 0;
+  const RunSignals s = simulate_signals(model, r);
   if (!s.completed) {
-    e.sse = HUGE_VAL;
+    e.swing.sse = HUGE_VAL;
+    e.joint_floors.sse = HUGE_VAL;
     return e;
   }
-  for (std::size_t k = 0; k < run.size(); ++k) {
-    const double d1 = s.swing_tangential_rad[k] - run.swing_tangential_rad[k];
-    const double d2 = s.swing_radial_rad[k] - run.swing_radial_rad[k];
-    e.sse += d1 * d1 + d2 * d2;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const double d1 = s.swing_tangential_rad[k] - r.swing_tangential_rad[k];
+    const double d2 = s.swing_radial_rad[k] - r.swing_radial_rad[k];
+    e.swing.sse += d1 * d1 + d2 * d2;
+    for (int a = 0; a < kAxisCount; ++a) {
+      const double d = floor[a] > 0.0 ? (s.joint[a][k] - r.joint[a][k]) / floor[a] : 0.0;
+      e.joint_floors.sse += d * d;
+    }
   }
   return e;
 }

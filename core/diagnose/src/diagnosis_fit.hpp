@@ -1,5 +1,5 @@
 // Fitting one effect candidate's parameters (bounded NLopt over the unit box) against the stage
-// it acts on, and the full-chain swing error that scores a model on a run.
+// it acts on, and the full-chain swing and joint error that scores a model on a run.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +22,7 @@ struct RunLoss {
 struct DiagnosisData {
   const std::vector<MeasuredRun>* runs{nullptr};
   std::vector<MeasuredMotion> motion;  // smoothed measured joints, per run
+  std::vector<std::array<double, kAxisCount>> joint_floor;  // joint_floor_rms_si, per run
   // Stage losses of start-grid points per run, shared by the tracks: a point of a candidate on
   // the same base model (the same effects at the same values) is simulated once per run, whatever
   // tracks' training runs hold that run. Keyed by base model, candidate, values and run.
@@ -62,9 +63,14 @@ std::vector<bool> identified_params(const DiagnosisData& data, const CraneModel&
                                     const EffectCandidate& c, const std::vector<std::size_t>& use,
                                     const EffectFit& fit);
 
-// Squared full-chain swing error of a model on a run, summed over both channels, and the number
-// of terms (2 per sample). A diverged run counts as an infinite error.
-using SwingError = RunLoss;
-SwingError full_chain_error(const CraneModel& model, const MeasuredRun& run);
+// Full-chain error of a model on a run: the swing's squared error summed over both channels with
+// its number of terms (2 per sample), and the joints' squared error in units of each axis' floor
+// (DiagnosisData::joint_floor) summed over the axes with a floor, with its number of terms. A
+// diverged run counts as an infinite error.
+struct ChainError {
+  RunLoss swing;
+  RunLoss joint_floors;
+};
+ChainError full_chain_error(const DiagnosisData& data, const CraneModel& model, std::size_t run);
 
 }  // namespace swingfree::detail

@@ -177,23 +177,66 @@ JointPath signal_path(const RunSignals& signals, double sample_hz) {
   return p;
 }
 
-double swing_noise_rms_rad(const MeasuredRun& run) {
-  const int h = noise_half_width(run.sample_hz);
+namespace {
+
+// Sum of squared residuals of y about its local quadratic fit over noise_half_width, each
+// corrected for the fit's own share of the noise at the window's centre, and their number.
+struct Scatter {
+  double sum{0.0};
+  std::size_t count{0};
+};
+
+void add_scatter(const std::vector<double>& y, double sample_hz, Scatter& out) {
+  const int h = noise_half_width(sample_hz);
   // Share of the noise variance a local quadratic fit over 2h+1 samples keeps at its centre.
   const double hd = h;
   const double centre_weight =
       3.0 * (3.0 * hd * hd + 3.0 * hd - 1.0) / ((2.0 * hd - 1.0) * (2.0 * hd + 1.0) * (2.0 * hd + 3.0));
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (const std::vector<double>* y : {&run.swing_tangential_rad, &run.swing_radial_rad}) {
-    const SmoothedSignal s = smooth_local_quadratic(*y, run.sample_hz, h);
-    for (std::size_t k = h; k + h < y->size(); ++k) {
-      const double r = (*y)[k] - s.value[k];
-      sum += r * r;
-      ++count;
-    }
+  const SmoothedSignal s = smooth_local_quadratic(y, sample_hz, h);
+  for (std::size_t k = h; k + h < y.size(); ++k) {
+    const double r = y[k] - s.value[k];
+    out.sum += r * r / (1.0 - centre_weight);
+    ++out.count;
   }
-  return count == 0 ? 0.0 : std::sqrt(sum / count / (1.0 - centre_weight));
+}
+
+double scatter_rms(const Scatter& s) { return s.count == 0 ? 0.0 : std::sqrt(s.sum / s.count); }
+
+// The smallest step between two consecutive samples that differ: the encoder's quantum when the
+// channel is quantized; 0 for a channel that never changes.
+double smallest_step(const std::vector<double>& y) {
+  double q = 0.0;
+  for (std::size_t k = 1; k < y.size(); ++k) {
+    const double d = std::abs(y[k] - y[k - 1]);
+    if (d > 0.0 && (q == 0.0 || d < q)) q = d;
+  }
+  return q;
+}
+
+}  // namespace
+
+double swing_noise_rms_rad(const MeasuredRun& run) {
+  Scatter s;
+  add_scatter(run.swing_tangential_rad, run.sample_hz, s);
+  add_scatter(run.swing_radial_rad, run.sample_hz, s);
+  return scatter_rms(s);
+}
+
+std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run) {
+  std::array<double, kAxisCount> floor{};
+  const double half_period_s = 0.5 / run.sample_hz;
+  const MeasuredMotion motion = smoothed_motion(run);
+  for (int a = 0; a < kAxisCount; ++a) {
+    Scatter s;
+    add_scatter(run.joint[a], run.sample_hz, s);
+    const double q = smallest_step(run.joint[a]);
+    double rate_sq = 0.0;
+    for (double v : motion.rate[a]) rate_sq += v * v;
+    rate_sq /= std::max<std::size_t>(1, motion.rate[a].size());
+    floor[a] = std::sqrt(std::pow(scatter_rms(s), 2) + q * q / 12.0 +
+                         rate_sq * half_period_s * half_period_s);
+  }
+  return floor;
 }
 
 double stable_step_s(const CraneModel& model) {

@@ -340,21 +340,28 @@ bool sensor_explains(const std::vector<RunParts>& parts, const std::vector<Measu
 }
 
 // Payload and sensor stages: the payload-stage error by swing phase, the sensor's share of it
-// (what its fit removes) when the sensor explains it, the payload's the rest.
+// (what its fit removes) when the sensor explains it, the payload's the rest less the swing noise
+// (what a right payload model leaves: the replay is compared with the noisy measured swing).
 void add_swing_energy(const std::vector<RunParts>& parts, const std::vector<MeasuredRun>& runs,
                       const SwingResidual& residual, bool sensor, std::vector<GapCell>& cells) {
+  std::vector<double> noise_energy(cells.size(), 0.0);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const double dt = 1.0 / runs[r].sample_hz;
+    const double noise_sq = std::pow(swing_noise_rms_rad(runs[r]), 2);
     for (int c = 0; c < kSwingChannels; ++c) {
       for (std::size_t k = 0; k < runs[r].size(); ++k) {
         const double p = parts[r].replay_measured[c][k] - parts[r].measured[c][k];
         const double rest = sensor ? residual[r][c][k] : p;
         const Phase phase = parts[r].swing_phase[k];
         cells[cell_index(Stage::payload, c, phase)].energy_rad2_s += rest * rest * dt;
+        noise_energy[cell_index(Stage::payload, c, phase)] += noise_sq * dt;
         cells[cell_index(Stage::sensor, c, phase)].energy_rad2_s +=
             std::max(0.0, p * p - rest * rest) * dt;
       }
     }
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    cells[i].energy_rad2_s = std::max(0.0, cells[i].energy_rad2_s - noise_energy[i]);
   }
 }
 

@@ -113,7 +113,7 @@ CandidateScore complete(const DiagnosisData& data, const Track& track, const Sta
   double sse = 0.0;
   std::size_t n = 0;
   for (std::size_t i : track.train) {
-    const SwingError e = full_chain_error(m, (*data.runs)[i]);
+    const RunLoss e = full_chain_error(data, m, i).swing;
     sse += e.sse;
     n += e.count;
   }

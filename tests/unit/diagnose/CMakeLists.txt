@@ -10,6 +10,7 @@ add_executable(diagnose_tests
   withheld_effect_test.cpp
   heldout_figures_test.cpp
   outside_library_test.cpp
+  joint_only_gap_test.cpp
 )
 target_link_libraries(diagnose_tests PRIVATE diagnosis_synthetic GTest::gtest_main)
 gtest_discover_tests(diagnose_tests DISCOVERY_TIMEOUT 60)

@@ -81,8 +81,9 @@ void print_case(const DiagnosisCase& c, const DiagnosisReport& r, bool right, do
       std::printf(" %s=%.4g", s.candidate.params[i].name.c_str(), s.values[i]);
     }
   }
-  std::printf(" | free swing off the model's mode %.3f deg ]\n",
-              rad_to_deg(r.free_swing_off_mode_rad));
+  std::printf(" | free swing off the model's mode %.3f deg | joints %.2f -> %.2f floors ]\n",
+              rad_to_deg(r.free_swing_off_mode_rad), r.heldout_joint_rms_before_floors,
+              r.heldout_joint_rms_after_floors);
   std::fflush(stdout);
 }
 

@@ -106,6 +106,10 @@ struct DiagnosisReport {
   double heldout_rms_before_rad{0.0};      // headline: nominal model, held-out full chain
   double heldout_rms_after_rad{0.0};       // headline: with the selected effects
   double heldout_shrink_pct{0.0};
+  // Held-out full-chain joint RMS in units of the joints' floors (joint_floor_rms_si): a model
+  // that is right leaves about 1.
+  double heldout_joint_rms_before_floors{0.0};
+  double heldout_joint_rms_after_floors{0.0};
   // Share (%) of the gap above the noise that the selected effects leave unexplained.
   double unexplained_pct{0.0};
   bool significant_gap{false};

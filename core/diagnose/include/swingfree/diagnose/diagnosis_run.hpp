@@ -78,6 +78,13 @@ JointPath signal_path(const RunSignals& signals, double sample_hz);
 // quadratic fit (corrected for the fit's own share of the noise); rad.
 double swing_noise_rms_rad(const MeasuredRun& run);
 
+// Per axis, the RMS by which a model that is right would still miss the measured joint: the
+// joint's scatter about the same local quadratic fit (the logger's jitter times the joint rate,
+// noise), the quantization its smallest step implies (step / sqrt 12) and the RMS joint rate
+// times half a sample period (a channel read anywhere within its row: the logger's skew); in
+// each axis' SI unit (rad, m). 0 for an axis whose log never changes.
+std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run);
+
 // The step the simulator needs for the model's servo poles: the default 2.5 ms, smaller for a
 // faster motor (RK4 is stable below 2.78 / |pole|).
 double stable_step_s(const CraneModel& model);
