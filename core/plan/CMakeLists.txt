@@ -14,5 +14,7 @@ swingfree_core_room(plan
     src/two_row_lp.cpp
     src/reference_duration.cpp
     src/slew_pulse_train.cpp
+    src/pulse_slsqp.cpp
+    src/slew_luff_pulses.cpp
     src/optimizer.cpp
   LINKS swingfree::sim Eigen3::Eigen)

@@ -115,13 +115,10 @@ class FlightSink final : public SampleSink {
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
-              const std::function<bool()>& count_evaluation)
-      : r_(r), family_(family), exhaustive_(exhaustive), count_(count_evaluation),
-        cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {
-    for (int i = 0; i < kAxisCount; ++i) {
-      if (axes_[i].active) active_.push_back(i);
-    }
-  }
+              double good_enough_s, const std::function<bool()>& count_evaluation)
+      : r_(r), family_(family), exhaustive_(exhaustive), good_enough_s_(good_enough_s),
+        count_(count_evaluation),
+        cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {}
 
   // Tries the coast speeds fastest first; the first plan that meets the tolerances is shortened
   // and wins. The search does not look at max_duration (optimize() checks the result against
@@ -140,7 +137,7 @@ class FamilySolve {
       pinned_duration_s_.reset();
       Eigen::MatrixXd jacobian;
       if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian) ||
-          !solve_second_seed(fraction, &x, &ratio, &jacobian)) {
+          !solve_other_seeds(fraction, &x, &ratio, &jacobian)) {
         out.stop_reason = "cancelled or evaluation budget reached";
         break;
       }
@@ -200,32 +197,41 @@ class FamilySolve {
     return sink.result();
   }
 
-  // The family's second start at this coast speed, beside the first one's solve (x, ratio): the
-  // better of the two is kept (the shorter of two feasible plans, else the one closer to the
-  // tolerances), decodable (the first's layout seeded again when it stays). False when
-  // cancelled or out of budget.
-  bool solve_second_seed(double fraction, std::vector<double>* x, double* ratio,
+  // The family's other starts at this coast speed, each solved beside the first one's solve
+  // (x, ratio) until a feasible plan is good enough: the best is kept (the shortest of feasible
+  // plans, else the one closest to the tolerances), decodable (its layout seeded again when a
+  // later start did not win). False when cancelled or out of budget.
+  bool solve_other_seeds(double fraction, std::vector<double>* x, double* ratio,
                          Eigen::MatrixXd* jacobian) {
-    const double first_s = family_.plan_at(*x, fraction).duration_s();
-    std::optional<std::vector<double>> second = family_.second_seed(fraction);
-    if (!second) return true;
-    double second_ratio = kInfeasible;
-    Eigen::MatrixXd second_jacobian;
-    const std::vector<double> first_allowance_rad = swing_allowance_rad_;
-    swing_allowance_rad_.assign(cables_.size(), 0.0);
-    if (!solve(*second, fraction, kTargetRatio, &second_ratio, &second_jacobian)) return false;
-    const bool second_better =
-        second_ratio <= 1.0 && *ratio <= 1.0
-            ? family_.plan_at(*second, fraction).duration_s() < first_s
-            : second_ratio < *ratio;
-    if (second_better) {
-      *x = std::move(*second);
-      *ratio = second_ratio;
-      *jacobian = std::move(second_jacobian);
-    } else {
-      family_.seed(fraction);
-      swing_allowance_rad_ = first_allowance_rad;
+    int kept = -1;  // the seed
+    std::vector<double> kept_allowance_rad = swing_allowance_rad_;
+    for (int k = 0;; ++k) {
+      const double kept_s = family_.plan_at(*x, fraction).duration_s();
+      if (*ratio <= 1.0 && kept_s <= good_enough_s_) break;
+      std::optional<std::vector<double>> other = family_.other_seed(fraction, k);
+      if (!other) break;
+      double other_ratio = kInfeasible;
+      Eigen::MatrixXd other_jacobian;
+      swing_allowance_rad_.assign(cables_.size(), 0.0);
+      if (!solve(*other, fraction, kTargetRatio, &other_ratio, &other_jacobian)) return false;
+      const bool better = other_ratio <= 1.0 && *ratio <= 1.0
+                              ? family_.plan_at(*other, fraction).duration_s() < kept_s
+                              : other_ratio < *ratio;
+      if (better) {
+        *x = std::move(*other);
+        *ratio = other_ratio;
+        *jacobian = std::move(other_jacobian);
+        kept = k;
+        kept_allowance_rad = swing_allowance_rad_;
+      }
+      // plan_at() decodes in the layout seeded last: the kept one's for the next comparison.
+      if (kept < 0) {
+        family_.seed(fraction);
+      } else if (kept != k) {
+        family_.other_seed(fraction, kept);
+      }
     }
+    swing_allowance_rad_ = kept_allowance_rad;
     return true;
   }
 
@@ -236,8 +242,7 @@ class FamilySolve {
   bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
                 double* worst_ratio) {
     const ManeuverPlan plan = family_.plan_at(x, fraction);
-    const int axes = static_cast<int>(active_.size());
-    const int per_cable = 2 * kSwingSamples + 2 * axes;
+    const int per_cable = 2 * kSwingSamples + 2 * kAxisCount;
     const std::vector<double> pulls = family_.pulls(x);
     const int tail = 1 + static_cast<int>(pulls.size());
     residuals->resize(per_cable * static_cast<int>(cables_.size()) + tail);
@@ -273,8 +278,9 @@ class FamilySolve {
         (*residuals)(base + k) = f.swing[k] / swing_allowance_rad_[c];
       }
       const double target_shift = cables_[c] - r_.start.cable_m;
-      for (std::size_t k = 0; k < active_.size(); ++k) {
-        const int i = active_[k];
+      // Every joint must hold on its target, also one the request leaves where it is (a slew
+      // alone may raise the luff and lower it again); one that never moves adds zero rows.
+      for (int i = 0; i < kAxisCount; ++i) {
         const double target = joint_value(r_.end, static_cast<Axis>(i)) +
                               (i == static_cast<int>(Axis::hoist) ? target_shift : 0.0);
         // The joint must hold: centred on its target, and not creeping across the window (the
@@ -285,9 +291,8 @@ class FamilySolve {
             (f.joint_at_end[i] - f.joint_at_hold[i]) * creep_extrapolation(cables_[c]);
         const double mid = f.joint_at_hold[i] + 0.5 * creep_to_end - target;
         const double creep = 0.5 * creep_to_end;
-        (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k)) = mid / axes_[i].tolerance;
-        (*residuals)(base + 2 * kSwingSamples + 2 * static_cast<int>(k) + 1) =
-            creep / axes_[i].tolerance;
+        (*residuals)(base + 2 * kSwingSamples + 2 * i) = mid / axes_[i].tolerance;
+        (*residuals)(base + 2 * kSwingSamples + 2 * i + 1) = creep / axes_[i].tolerance;
       }
       *worst_ratio = std::max(*worst_ratio, constraint_ratio(f.metrics));
     }
@@ -435,10 +440,10 @@ class FamilySolve {
   const ManeuverRequest& r_;
   const SolveFamily& family_;
   bool exhaustive_;
+  double good_enough_s_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
   std::array<AxisSetup, kAxisCount> axes_{};
-  std::vector<int> active_;
   std::vector<double> swing_allowance_rad_;  // per design cable, from the seed's swing peak
   std::optional<double> pinned_duration_s_;
   double window_periods_{kResidualWindowPeriods};  // residual window of the next flights
@@ -447,9 +452,9 @@ class FamilySolve {
 }  // namespace
 
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive,
+                                    bool exhaustive, double good_enough_s,
                                     const std::function<bool()>& count_evaluation) {
-  return FamilySolve(r, family, exhaustive, count_evaluation).run();
+  return FamilySolve(r, family, exhaustive, good_enough_s, count_evaluation).run();
 }
 
 }  // namespace swingfree::detail

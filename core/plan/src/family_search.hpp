@@ -20,10 +20,11 @@ struct FamilySearchOutcome {
 };
 
 // exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
-// ones stop once they bring no progress. count_evaluation is called before every simulation of
-// a plan; false stops the search (cancellation or an exhausted budget).
+// ones stop once they bring no progress. A feasible plan no longer than good_enough_s spares the
+// family's other seeds at its coast speed. count_evaluation is called before every simulation
+// of a plan; false stops the search (cancellation or an exhausted budget).
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive,
+                                    bool exhaustive, double good_enough_s,
                                     const std::function<bool()>& count_evaluation);
 
 }  // namespace swingfree::detail

@@ -420,19 +420,21 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
 
 // One min_time family's solve (family_search.hpp); `last`: no other family follows.
 detail::FamilySearchOutcome minimize_time_in_family(Search& search, const ManeuverRequest& r,
-                                                    Basis basis, bool last) {
+                                                    Basis basis, bool last,
+                                                    double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
   if (basis == Basis::shaped_step) {
-    return detail::family_min_time(r, detail::ShapedFamily(r), last, count);
+    return detail::family_min_time(r, detail::ShapedFamily(r), last, good_enough_s, count);
   }
-  return detail::family_min_time(r, detail::PulseFamily(r), last, count);
+  return detail::family_min_time(r, detail::PulseFamily(r), last, good_enough_s, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
 // the plan closest to feasible. A feasible plan within kCloseToReference of the reference
 // duration ends the search, since no family can do much better; so does one within the
 // yardstick Y, the workspace's target: the next family costs about as much again and, over the
-// workspace sweep, shortened 9 of 200 such plans by 0.5-10 % (docs/optimizer.md).
+// workspace sweep, shortened 9 of 200 such plans by 0.5-10 % (docs/optimizer.md). Within a
+// family such a plan spares the other seeds at its coast speed, for the same reason.
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
                            const OptimizerSettings& settings, double reference_s,
                            SolverInfo* info) {
@@ -440,6 +442,8 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
   Basis best_basis = Basis::bang_coast_bang;
   std::string tried;
   const std::vector<Basis> bases = planned_bases(r);
+  const double good_enough_s =
+      std::max(kCloseToReference * reference_s, duration_yardstick_s(r));
   for (Basis basis : bases) {
     if (search.cancelled() || search.budget_spent()) break;
     detail::FamilySearchOutcome out;
@@ -448,7 +452,7 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
           minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
       out.worst_ratio = out.feasible ? 1.0 : 1e9;
     } else {
-      out = minimize_time_in_family(search, r, basis, basis == bases.back());
+      out = minimize_time_in_family(search, r, basis, basis == bases.back(), good_enough_s);
     }
     tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
     const bool better = !best || (out.feasible && !best->feasible) ||
@@ -458,10 +462,7 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
       best = std::move(out);
       best_basis = basis;
     }
-    if (best->feasible && (best->plan.duration_s() <= kCloseToReference * reference_s ||
-                           best->plan.duration_s() <= duration_yardstick_s(r))) {
-      break;
-    }
+    if (best->feasible && best->plan.duration_s() <= good_enough_s) break;
   }
   if (!best) {
     info->stop_reason = "cancelled or evaluation budget reached";

@@ -8,6 +8,7 @@
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/plan/slew_pulse_train.hpp"
 #include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/units.hpp"
 
 namespace swingfree::detail {
 
@@ -15,32 +16,11 @@ namespace {
 
 // Residual row of the hold h: kHoldPull h / T, T the longest period.
 constexpr double kHoldPull = 0.3;
+// The largest luff excursion of a slew alone: enough for the tip to follow the chord of a slew
+// of about 40 degrees, small enough to leave the tip's height nearly still.
+constexpr double kMaxLuffExcursion_rad = 3.0 * kPi / 180.0;
 
-struct Pulse {
-  double start_s{0.0};
-  double end_s{0.0};
-};
-
-// The full-speed runs of an optimum's rate history; a partial interval at a run's edge shortens
-// the run by what it lacks, so the run keeps the travel.
-std::vector<Pulse> runs_of(const SpeedLimitedOptimum& opt) {
-  std::vector<Pulse> runs;
-  const double h = opt.interval_s;
-  bool in_run = false;
-  for (std::size_t k = 0; k <= opt.rate_fraction.size(); ++k) {
-    const double u = k < opt.rate_fraction.size() ? opt.rate_fraction[k] : 0.0;
-    const double t = static_cast<double>(k) * h;
-    if (u > 0.0 && !in_run) {
-      runs.push_back({t + (1.0 - u) * h, t + h});
-      in_run = true;
-    } else if (u > 0.0) {
-      runs.back().end_s = t + u * h;
-    } else {
-      in_run = false;
-    }
-  }
-  return runs;
-}
+using Pulse = FullSpeedRun;
 
 // A trapezoidal pulse at `rate` with its ramps centred on start and end; narrower than a ramp it
 // becomes a triangle of the same area, 2 ramps wide.
@@ -66,41 +46,96 @@ PulseFamily::PulseFamily(const ManeuverRequest& r)
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
-  slew_on_fixed_circle_ = axes_[static_cast<int>(Axis::slew)].active &&
-                          !axes_[static_cast<int>(Axis::luff)].active &&
-                          !axes_[static_cast<int>(Axis::hoist)].active;
+  luff_still_ = axes_[static_cast<int>(Axis::slew)].active &&
+                !axes_[static_cast<int>(Axis::luff)].active;
+  if (luff_still_) {
+    const auto both_ways = [&](auto speed) {
+      return std::min(speed(r, Axis::luff, 1.0), speed(r, Axis::luff, -1.0));
+    };
+    double speed = both_ways(speed_limit);
+    if (!std::isfinite(speed)) speed = both_ways(yardstick_speed);
+    excursion_luff_ = {true, 0.0, speed, r.position_tolerance_rad};
+  }
 }
 
 std::vector<double> PulseFamily::seed(double fraction) const {
-  return seed_from(fraction, slew_on_fixed_circle_);
+  if (!axes_[static_cast<int>(Axis::slew)].active) {
+    return seed_from(fraction, SlewSeed::straight_line);
+  }
+  std::vector<double> x = seed_from(fraction, SlewSeed::plane);
+  return x.empty() ? seed_from(fraction, SlewSeed::straight_line) : x;
 }
 
-std::optional<std::vector<double>> PulseFamily::second_seed(double fraction) const {
+std::optional<std::vector<double>> PulseFamily::other_seed(double fraction, int k) const {
   if (!axes_[static_cast<int>(Axis::slew)].active) return std::nullopt;
-  return seed_from(fraction, !slew_on_fixed_circle_);
+  // seed() made the plane's seed first, or found none and seeded the straight line.
+  const auto plane = seeds_.find({fraction, SlewSeed::plane});
+  const bool found = plane != seeds_.end() && !plane->second.first.empty();
+  // A slew whose luff stays solves the planar train first (its swing cannot use the luff's
+  // timing), one with the luff the straight line; the order decides between plans of one length.
+  std::vector<SlewSeed> others =
+      luff_still_ ? std::vector{SlewSeed::planar, SlewSeed::straight_line}
+                  : std::vector{SlewSeed::straight_line, SlewSeed::planar};
+  if (!found) std::erase(others, SlewSeed::straight_line);
+  if (k >= static_cast<int>(others.size())) return std::nullopt;
+  return seed_from(fraction, others[k]);
 }
 
-std::vector<double> PulseFamily::seed_from(double fraction, bool planar_slew) const {
-  if (const auto made = seeds_.find({fraction, planar_slew}); made != seeds_.end()) {
-    layouts_[fraction] = made->second.second;
+const std::vector<PulseFamily::AxisLayout>& PulseFamily::layout_at(double fraction) const {
+  return seeds_.at({fraction, seeded_.at(fraction)}).second;
+}
+
+std::optional<SlewLuffPulses> PulseFamily::plane_pulses(double slew_rad, double luff_rad,
+                                                        double fraction) const {
+  const CraneGeometry& g = r_.model.geometry;
+  const double luff_start_rad = r_.start.luff_rad;
+  const AxisSetup& luff = luff_still_ ? excursion_luff_ : axes_[1];
+  // Within a few degrees the tip's height changes by centimetres; never closer to the vertical
+  // than half the way there.
+  const double most_rad = std::min(kMaxLuffExcursion_rad, 0.5 * (0.5 * kPi - luff_start_rad));
+  SlewLuffSetup setup;
+  setup.slew_travel_rad = slew_rad;
+  setup.slew_speed_rad_s = fraction * axes_[static_cast<int>(Axis::slew)].speed_limit;
+  setup.luff_start_rad = luff_start_rad;
+  setup.luff_travel_rad = luff_still_ ? 0.0 : luff_rad;
+  setup.luff_speed_rad_s = fraction * luff.speed_limit;
+  setup.max_excursion_rad = most_rad;
+  setup.boom_length_m = g.boom_length_m;
+  setup.pivot_offset_m = g.pivot_offset_m;
+  setup.cable_m = 0.5 * (r_.start.cable_m + r_.end.cable_m);
+  setup.gravity_mps2 = g.gravity_mps2;
+  return slew_luff_pulses(setup);
+}
+
+std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const {
+  if (const auto made = seeds_.find({fraction, kind}); made != seeds_.end()) {
+    if (!made->second.first.empty()) seeded_[fraction] = kind;
     return made->second.first;
   }
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
                         hoist.active ? fraction * hoist.speed_limit : 0.0};
-  std::vector<double> x;
-  std::vector<AxisLayout> layout;
+  // The pulses' runs are delayed by half a ramp: the first ramp starts at t = 0.
+  const auto delayed = [&](std::vector<Pulse> runs) {
+    for (Pulse& p : runs) p.start_s += ramp_s_, p.end_s += ramp_s_;
+    return runs;
+  };
+  struct AxisSeed {
+    std::optional<DrainSeed> drain;
+    double commanded{0.0};
+    std::vector<Pulse> runs;
+  };
+  std::array<AxisSeed, kAxisCount> seeds{};
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
     const Axis a = static_cast<Axis>(i);
     const double rate = std::copysign(fraction * s.speed_limit, s.requested);
-    // The pulses' runs for a commanded distance; the first ramp starts at t = 0, so every pulse
-    // is delayed by half a ramp.
+    // The pulses' runs for a commanded distance.
     const auto runs_for = [&](double commanded) {
       const double travel_s = std::abs(commanded) / (fraction * s.speed_limit);
       std::vector<Pulse> runs;
       const std::optional<std::vector<SlewPulse>> train =
-          a == Axis::slew && planar_slew
+          a == Axis::slew && kind == SlewSeed::planar
               ? slew_pulse_train(commanded, fraction * s.speed_limit,
                                  0.5 * (r_.start.cable_m + r_.end.cable_m),
                                  r_.model.geometry.gravity_mps2)
@@ -110,28 +145,57 @@ std::vector<double> PulseFamily::seed_from(double fraction, bool planar_slew) co
       } else if (train) {
         for (const SlewPulse& p : *train) runs.push_back({p.start_s, p.end_s});
       } else {
-        runs = runs_of(speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
+        runs = full_speed_runs(
+            speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
       }
-      for (Pulse& p : runs) p.start_s += ramp_s_, p.end_s += ramp_s_;
-      return runs;
+      return delayed(runs);
     };
     // Drain spikes: the pulses then command the distance the joint ends at.
-    const std::optional<DrainSeed> drain = drains_.seed(a, [&](double commanded) {
+    AxisSeed& seed = seeds[i];
+    seed.drain = drains_.seed(a, [&](double commanded) {
       std::vector<double> t, v;
       for (const Pulse& p : runs_for(commanded)) append_pulse(p, rate, ramp_s_, &t, &v);
       return RateProfile(t, v);
     });
-    const std::vector<Pulse> runs = runs_for(
-        drain ? drain->commanded : s.requested + dead_zone_shortfall(r_, a, s.requested));
-    for (const Pulse& p : runs) x.insert(x.end(), {p.start_s, p.end_s});
-    if (drain) {
-      x.insert(x.end(), {drain->first_area / s.speed_limit, drain->end_area / s.speed_limit});
+    seed.commanded =
+        seed.drain ? seed.drain->commanded : s.requested + dead_zone_shortfall(r_, a, s.requested);
+    seed.runs = runs_for(seed.commanded);
+  }
+  constexpr int kSlew = static_cast<int>(Axis::slew), kLuff = static_cast<int>(Axis::luff);
+  bool excursion = false;
+  if (kind == SlewSeed::plane) {
+    // The drains' spikes were sized on the straight line's pulses; the solve adapts them.
+    const std::optional<SlewLuffPulses> plane =
+        plane_pulses(seeds[kSlew].commanded, seeds[kLuff].commanded, fraction);
+    if (!plane) {
+      seeds_[{fraction, kind}] = {};
+      return {};
     }
-    layout.push_back({static_cast<int>(runs.size()), drain.has_value()});
+    const auto runs_of = [&](const std::vector<SlewPulse>& pulses) {
+      std::vector<Pulse> runs;
+      for (const SlewPulse& p : pulses) runs.push_back({p.start_s, p.end_s});
+      return delayed(runs);
+    };
+    seeds[kSlew].runs = runs_of(plane->slew);
+    seeds[kLuff].runs = runs_of(plane->luff);
+    excursion = luff_still_;
+  }
+  std::vector<double> x;
+  std::vector<AxisLayout> layout;
+  for (int i = 0; i < kAxisCount; ++i) {
+    const AxisSeed& seed = seeds[i];
+    if (seed.runs.empty()) continue;
+    for (const Pulse& p : seed.runs) x.insert(x.end(), {p.start_s, p.end_s});
+    if (seed.drain) {
+      const double speed = axes_[i].speed_limit;
+      x.insert(x.end(), {seed.drain->first_area / speed, seed.drain->end_area / speed});
+    }
+    layout.push_back({i, static_cast<int>(seed.runs.size()), seed.drain.has_value(),
+                      excursion && i == kLuff});
   }
   x.push_back(0.0);  // hold
-  layouts_[fraction] = layout;
-  seeds_[{fraction, planar_slew}] = {x, std::move(layout)};
+  seeded_[fraction] = kind;
+  seeds_[{fraction, kind}] = {x, std::move(layout)};
   return x;
 }
 
@@ -147,31 +211,36 @@ double PulseFamily::pinned_duration_s(const std::vector<double>& x, double fract
 
 ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
                                  double* pulses_end_s) const {
-  const std::vector<AxisLayout>& layout = layouts_.at(fraction);
+  const std::vector<AxisLayout>& layout = layout_at(fraction);
   ManeuverPlan plan;
   for (int i = 0; i < kAxisCount; ++i) {
     plan.axis[i].active = axes_[i].active;
     plan.axis[i].requested_distance = axes_[i].requested;
   }
   std::size_t j = 0;
-  int last = active_.front();
+  int last = layout.front().axis;
   double last_end_s = 0.0, last_pulse_end_s = 0.0;
   std::array<std::pair<std::vector<double>, std::vector<double>>, kAxisCount> knots;
-  for (std::size_t k = 0; k < active_.size(); ++k) {
-    const int i = active_[k];
-    const double rate = std::copysign(fraction * axes_[i].speed_limit, axes_[i].requested);
+  for (const AxisLayout& entry : layout) {
+    const int i = entry.axis;
+    const AxisSetup& setup = entry.excursion ? excursion_luff_ : axes_[i];
+    plan.axis[i].active = true;
     auto& [t, v] = knots[i];
     // In order, ramps apart: a solve step that crosses pulses cannot reorder the knots.
     double earliest_s = ramp_s_;
-    for (int p = 0; p < layout[k].pulses; ++p, j += 2) {
+    for (int p = 0; p < entry.pulses; ++p, j += 2) {
+      // An excursion raises the boom (the tip moves in), then lowers it.
+      const double rate = fraction * setup.speed_limit *
+                          (entry.excursion ? (p % 2 == 0 ? 1.0 : -1.0)
+                                           : std::copysign(1.0, setup.requested));
       Pulse pulse{std::clamp(x[j], earliest_s, std::max(earliest_s, horizon_s_)), 0.0};
       pulse.end_s = std::clamp(x[j + 1], pulse.start_s, std::max(pulse.start_s, horizon_s_));
       append_pulse(pulse, rate, ramp_s_, &t, &v);
       earliest_s = t.back() + ramp_s_;
     }
     last_pulse_end_s = std::max(last_pulse_end_s, t.back());
-    if (layout[k].drain) {
-      const double speed = axes_[i].speed_limit;
+    if (entry.drain) {
+      const double speed = setup.speed_limit;
       drains_.add(static_cast<Axis>(i), x[j] * speed, x[j + 1] * speed, &t, &v);
       j += 2;
     }
@@ -182,7 +251,8 @@ ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
   knots[last].first.push_back(last_end_s + hold_s);
   knots[last].second.push_back(0.0);
   if (pulses_end_s != nullptr) *pulses_end_s = last_pulse_end_s + hold_s;
-  for (int i : active_) {
+  for (const AxisLayout& entry : layout) {
+    const int i = entry.axis;
     plan.axis[i].basis = Basis::piecewise_linear;
     plan.axis[i].knots =
         on_sample_grid(RateProfile(knots[i].first, knots[i].second), 1.0 / r_.sample_hz);

@@ -3,14 +3,17 @@
 // ramps centred on them), then one hold after the last axis' end. Seeded from the speed-limited
 // optimum of the linear pendulum (reference_duration.hpp) at that coast speed, with the
 // dead-zone shortfall added to the travel, and a moving slew also from the planar pendulum's
-// pulse train (slew_pulse_train.hpp); the hoist, which does not swing the payload, is one
-// pulse. An axis whose servo would end its pulses with a position error beyond its rest band
-// gets drain spikes (drain_spike.hpp).
+// pulse train (slew_pulse_train.hpp), and first from slew and luff pulses solved in the plane
+// (slew_luff_pulses.hpp; a slew alone's luff goes out and back). The hoist, which does not swing
+// the payload, is one pulse. An
+// axis whose servo would end its pulses with a position error beyond its rest band gets drain
+// spikes (drain_spike.hpp).
 #pragma once
 
 #include <map>
 
 #include "drain_spike.hpp"
+#include "swingfree/plan/slew_luff_pulses.hpp"
 #include "solve_family.hpp"
 
 namespace swingfree::detail {
@@ -20,9 +23,9 @@ class PulseFamily final : public SolveFamily {
   explicit PulseFamily(const ManeuverRequest& r);
   const char* name() const override { return "speed-limited pulses"; }
   std::vector<double> seed(double fraction) const override;
-  // A moving slew's other seed: the straight-line optimum's pulses where the seed has the planar
-  // train's (a slew alone), the planar train's otherwise.
-  std::optional<std::vector<double>> second_seed(double fraction) const override;
+  // A moving slew's other seeds: the straight-line optimum's and the planar train's (each wins
+  // some long slews, where a slew alone's excursion is capped small).
+  std::optional<std::vector<double>> other_seed(double fraction, int k) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
   // The last pulse's end plus the hold (drain spikes follow it on the sample grid).
   double pinned_duration_s(const std::vector<double>& x, double fraction) const override;
@@ -31,11 +34,20 @@ class PulseFamily final : public SolveFamily {
   std::vector<double> pulls(const std::vector<double>& x) const override;
 
  private:
+  // How a moving slew is seeded: from the straight line's speed-limited optimum, from the planar
+  // train, or with the luff from both axes' pulses solved in the plane.
+  enum class SlewSeed { straight_line, planar, plane };
   struct AxisLayout {
+    int axis{0};
     int pulses{0};
     bool drain{false};  // two more unknowns after the pulses: the drain spikes' areas / speed limit
+    bool excursion{false};  // the luff's pulses raise the boom and lower it again
   };
-  std::vector<double> seed_from(double fraction, bool planar_slew) const;
+  std::vector<double> seed_from(double fraction, SlewSeed kind) const;
+  // The slew's and the luff's pulses in the plane for their commanded distances, from t = 0;
+  // empty where none is found.
+  std::optional<SlewLuffPulses> plane_pulses(double slew_rad, double luff_rad,
+                                             double fraction) const;
   // The plan of x, and (where given) the last pulse's end plus the hold.
   ManeuverPlan decode(const std::vector<double>& x, double fraction, double* pulses_end_s) const;
 
@@ -43,21 +55,23 @@ class PulseFamily final : public SolveFamily {
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<int> active_;
   double ramp_s_{kMinRamp_s};
-  // A slew alone (luff and cable fixed) is seeded first from the planar pendulum's pulse train
-  // (slew_pulse_train.hpp), whose swing does not turn with the boom, then from the straight-line
-  // optimum; a slew with the luff or the hoist the other way round (the luff's motion gives the
-  // solve radial control, the train is computed on the mean cable).
-  bool slew_on_fixed_circle_{false};
+  // A slew whose luff stays where it is (a slew alone, or with the hoist): its luff goes out and
+  // back in the plane's seed.
+  bool luff_still_{false};
+  // That luff as its excursion moves it: both directions' speed limit and the joint tolerance.
+  AxisSetup excursion_luff_{};
   // Pulse times and the hold stay within the request's own time horizon (the one without
   // max_duration): a solve step cannot send a pulse, and every later simulation, far out.
   double horizon_s_{0.0};
-  // The unknowns per active axis for each coast speed seeded: the optimum's pulse count depends
-  // on the speed, and plan_at() decodes x in the layout its seed had.
-  mutable std::map<double, std::vector<AxisLayout>> layouts_;
-  // Seeds made, by coast speed and kind (planar slew or not): the search seeds a coast speed
-  // again to decode in its layout, and a seed's drain spikes take servo integrations.
-  mutable std::map<std::pair<double, bool>, std::pair<std::vector<double>, std::vector<AxisLayout>>>
+  // Seeds made, by coast speed and kind, with the unknowns per axis they have: the optimum's
+  // pulse count depends on the speed, the search seeds a coast speed again to decode in its
+  // layout, and a seed's drain spikes take servo integrations.
+  mutable std::map<std::pair<double, SlewSeed>,
+                   std::pair<std::vector<double>, std::vector<AxisLayout>>>
       seeds_;
+  // The kind seeded last at each coast speed: plan_at() decodes x in its layout.
+  mutable std::map<double, SlewSeed> seeded_;
+  const std::vector<AxisLayout>& layout_at(double fraction) const;
   DrainSpikes drains_;
 };
 

@@ -154,4 +154,23 @@ double reference_duration_s(const ManeuverRequest& r) {
   return reference;
 }
 
+std::vector<FullSpeedRun> full_speed_runs(const SpeedLimitedOptimum& opt) {
+  std::vector<FullSpeedRun> runs;
+  const double h = opt.interval_s;
+  bool in_run = false;
+  for (std::size_t k = 0; k <= opt.rate_fraction.size(); ++k) {
+    const double u = k < opt.rate_fraction.size() ? opt.rate_fraction[k] : 0.0;
+    const double t = static_cast<double>(k) * h;
+    if (u > 0.0 && !in_run) {
+      runs.push_back({t + (1.0 - u) * h, t + h});
+      in_run = true;
+    } else if (u > 0.0) {
+      runs.back().end_s = t + u * h;
+    } else {
+      in_run = false;
+    }
+  }
+  return runs;
+}
+
 }  // namespace swingfree

@@ -1,12 +1,11 @@
 #include "swingfree/plan/slew_pulse_train.hpp"
 
-#include <nlopt.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
 
+#include "pulse_slsqp.hpp"
 #include "swingfree/sim/units.hpp"
 
 namespace swingfree {
@@ -57,46 +56,20 @@ void condition_values(const Problem& p, const double* x, double* out) {
   out[4] = travel - p.travel;
 }
 
-// NLopt callbacks; gradients by forward differences (the conditions are smooth in the edges).
-void equalities(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                void* data) {
-  const Problem& p = *static_cast<const Problem*>(data);
-  condition_values(p, x, result);
-  if (grad == nullptr) return;
-  std::array<double, kUnknowns> shifted{};
-  std::copy(x, x + n, shifted.begin());
-  std::array<double, 5> moved{};
-  for (unsigned k = 0; k < n; ++k) {
-    const double step = 1e-7 * std::max(1.0, std::abs(x[k]));
-    shifted[k] = x[k] + step;
-    condition_values(p, shifted.data(), moved.data());
-    shifted[k] = x[k];
-    for (unsigned row = 0; row < m; ++row) grad[row * n + k] = (moved[row] - result[row]) / step;
-  }
-}
-
-// Pulses in order: b_j >= a_j and a_(j+1) >= b_j, as a_j - b_j <= 0 and b_j - a_(j+1) <= 0.
-void ordering(unsigned m, double* result, unsigned n, const double* x, double* grad, void*) {
-  if (grad != nullptr) std::fill(grad, grad + m * n, 0.0);
-  unsigned row = 0;
+// Pulses in order: b_j >= a_j and a_(j+1) >= b_j, as a_j - b_j <= 0 and b_j - a_(j+1) <= 0; the
+// objective is the last end.
+detail::PulseProblem pulse_problem(const Problem& p) {
+  detail::PulseProblem out;
+  out.unknowns = kUnknowns;
+  out.objective = kUnknowns - 1;
+  out.condition_count = 5;
+  out.conditions = [p](const double* x, double* values) { condition_values(p, x, values); };
+  out.condition_tolerance = kConditionTolerance * std::max(1.0, p.travel);
   for (int j = 0; j < kPulses; ++j) {
-    result[row] = x[j] - x[kPulses + j];
-    if (grad != nullptr) grad[row * n + j] = 1.0, grad[row * n + kPulses + j] = -1.0;
-    ++row;
-    if (j + 1 == kPulses) break;
-    result[row] = x[kPulses + j] - x[j + 1];
-    if (grad != nullptr) grad[row * n + kPulses + j] = 1.0, grad[row * n + j + 1] = -1.0;
-    ++row;
+    out.ordering.push_back({{{j, 1.0}, {kPulses + j, -1.0}}});
+    if (j + 1 < kPulses) out.ordering.push_back({{{kPulses + j, 1.0}, {j + 1, -1.0}}});
   }
-}
-
-// The end of the last pulse.
-double last_end(unsigned n, const double* x, double* grad, void*) {
-  if (grad != nullptr) {
-    std::fill(grad, grad + n, 0.0);
-    grad[kUnknowns - 1] = 1.0;
-  }
-  return x[kUnknowns - 1];
+  return out;
 }
 
 // A symmetric train from the start: a first pulse of `first`, a gap, the middle pulse, the
@@ -106,36 +79,6 @@ std::array<double, kUnknowns> symmetric_guess(double travel_phase, double first,
   const double middle = travel_phase - 2.0 * first;
   const std::array<double, kPulses> starts{0.0, first + gap, 2.0 * gap + first + middle};
   return {starts[0], starts[1], starts[2], first, starts[1] + middle, starts[2] + first};
-}
-
-std::optional<std::array<double, kUnknowns>> solve_from(const Problem& p,
-                                                        std::array<double, kUnknowns> x) {
-  nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, kUnknowns);
-  const std::array<double, kUnknowns> lower{};
-  nlopt_set_lower_bounds(opt, lower.data());
-  nlopt_set_min_objective(opt, last_end, nullptr);
-  const std::array<double, 5> eq_tol{1e-12, 1e-12, 1e-12, 1e-12, 1e-12};
-  const std::array<double, 2 * kPulses - 1> order_tol{};
-  Problem data = p;
-  nlopt_add_equality_mconstraint(opt, 5, equalities, &data, eq_tol.data());
-  nlopt_add_inequality_mconstraint(opt, 2 * kPulses - 1, ordering, nullptr, order_tol.data());
-  nlopt_set_xtol_rel(opt, 1e-10);
-  nlopt_set_maxeval(opt, 500);
-  double end = 0.0;
-  const nlopt_result status = nlopt_optimize(opt, x.data(), &end);
-  nlopt_destroy(opt);
-  if (status < 0) return std::nullopt;
-  std::array<double, 5> values{};
-  condition_values(p, x.data(), values.data());
-  for (double v : values) {
-    if (!(std::abs(v) <= kConditionTolerance * std::max(1.0, p.travel))) return std::nullopt;
-  }
-  std::array<double, 2 * kPulses - 1> order{};
-  ordering(order.size(), order.data(), kUnknowns, x.data(), nullptr, nullptr);
-  for (double v : order) {
-    if (v > 1e-9) return std::nullopt;
-  }
-  return x;
 }
 
 }  // namespace
@@ -150,9 +93,11 @@ std::optional<std::vector<SlewPulse>> slew_pulse_train(double travel_rad, double
   // slews, a sixth of a period each suits long ones.
   const std::array<std::array<double, 2>, 3> guesses{
       {{travel_phase / 4.0, 0.9 * kPi}, {0.3 * kPi, 0.5 * kPi}, {0.9, 1.3}}};
-  std::optional<std::array<double, kUnknowns>> best;
+  const detail::PulseProblem problem = pulse_problem(p);
+  std::optional<std::vector<double>> best;
   for (const auto& [first, gap] : guesses) {
-    const auto x = solve_from(p, symmetric_guess(travel_phase, first, gap));
+    const std::array<double, kUnknowns> guess = symmetric_guess(travel_phase, first, gap);
+    const auto x = detail::solve_pulse_problem(problem, {guess.begin(), guess.end()});
     if (x && (!best || (*x)[kUnknowns - 1] < (*best)[kUnknowns - 1])) best = x;
   }
   if (!best) return std::nullopt;

@@ -13,10 +13,10 @@ std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r) {
     AxisSetup& s = out[i];
     s.requested = requested_distance(r, a);
     s.active = s.requested != 0.0;
+    s.tolerance = a == Axis::hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
     if (!s.active) continue;
     s.speed_limit = speed_limit(r, a, s.requested);
     if (!std::isfinite(s.speed_limit)) s.speed_limit = yardstick_speed(r, a, s.requested);
-    s.tolerance = a == Axis::hoist ? r.cable_tolerance_m : r.position_tolerance_rad;
   }
   return out;
 }

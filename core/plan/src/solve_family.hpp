@@ -39,9 +39,9 @@ class SolveFamily {
   virtual const char* name() const = 0;
   // The starting unknowns for a coast speed of `fraction` of the speed limit.
   virtual std::vector<double> seed(double fraction) const = 0;
-  // Another start at the same coast speed, solved beside the seed; plan_at() decodes in the
-  // layout of the seed made last.
-  virtual std::optional<std::vector<double>> second_seed(double) const { return std::nullopt; }
+  // The k-th other start at the same coast speed (k = 0, 1, ... until none), solved beside the
+  // seed; plan_at() decodes in the layout of the seed made last.
+  virtual std::optional<std::vector<double>> other_seed(double, int) const { return std::nullopt; }
   virtual ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const = 0;
   // The duration the min_time continuation pins: continuous in the unknowns. A plan's own
   // duration steps where it ends on the command sample grid (rate histories, drain spikes), and

@@ -1,15 +1,18 @@
-// The slew's pulse train on the planar pendulum (slew_pulse_train.hpp) against an integration of
-// the payload in the horizontal plane with the boom tip on its circle, and the reason for it:
-// the straight-line optimum (reference_duration.hpp) swings on once the boom has turned.
+// The slew's pulse train on the planar pendulum (slew_pulse_train.hpp) and the slew and luff
+// pulses in the plane (slew_luff_pulses.hpp) against an integration of the payload in the
+// horizontal plane under the boom tip, and the reason for both: the straight-line optimum
+// (reference_duration.hpp) swings on once the boom has turned.
 #include "swingfree/plan/slew_pulse_train.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 
 #include "swingfree/plan/reference_duration.hpp"
+#include "swingfree/plan/slew_luff_pulses.hpp"
 #include "swingfree/sim/units.hpp"
 
 namespace swingfree {
@@ -17,7 +20,8 @@ namespace {
 
 constexpr double kG = 9.81;
 constexpr double kSpeed_rad_s = 13.51 * kPi / 180.0;
-constexpr double kTipRadius_m = 1.68;  // 2.37 m boom at 45 deg
+constexpr double kBoom_m = 2.37;
+const double kLuff_rad = deg_to_rad(45.0);  // where the tip starts
 
 double period_s(double cable_m) { return 2.0 * kPi * std::sqrt(cable_m / kG); }
 
@@ -25,34 +29,39 @@ struct PlanarFlight {
   double travel_rad{0.0};
   double residual_rad{0.0};  // swing amplitude after the move
   double peak_rad{0.0};      // largest swing during the move
+  double luff_travel_rad{0.0};
 };
 
-// A piecewise-constant slew rate: `rate_rad_s` until `end_s`.
+// Piecewise-constant rates: the slew at `rate_rad_s` and the luff at `luff_rate_rad_s` until
+// `end_s`.
 struct RateSegment {
   double end_s;
   double rate_rad_s;
+  double luff_rate_rad_s{0.0};
 };
 
 // The payload's horizontal position x (complex) under the tip p = R e^(i theta):
 // x'' = (g / L) (p - x), the small-swing pendulum in the plane, by classical Runge-Kutta with
 // steps of at most 0.1 ms that end on every rate change (a formulation of its own: nothing of
-// the mode sums).
+// the mode sums). The tip is kBoom_m cos(luff) from the slew axis, the luff starting at
+// kLuff_rad.
 PlanarFlight fly_planar(const std::vector<RateSegment>& segments, double cable_m) {
   using Complex = std::complex<double>;
   const double w2 = kG / cable_m;
   struct State {
     Complex x, v;
-    double theta;
+    double theta, luff;
   };
+  const auto tip = [](const State& q) { return std::polar(kBoom_m * std::cos(q.luff), q.theta); };
   PlanarFlight f;
-  State s{Complex(kTipRadius_m, 0.0), Complex(0.0), 0.0};
+  State s{Complex(kBoom_m * std::cos(kLuff_rad), 0.0), Complex(0.0), 0.0, kLuff_rad};
   double t = 0.0;
   for (const RateSegment& segment : segments) {
     const auto derivative = [&](const State& q) {
-      return State{q.v, w2 * (std::polar(kTipRadius_m, q.theta) - q.x), segment.rate_rad_s};
+      return State{q.v, w2 * (tip(q) - q.x), segment.rate_rad_s, segment.luff_rate_rad_s};
     };
     const auto add = [](const State& q, const State& d, double h) {
-      return State{q.x + h * d.x, q.v + h * d.v, q.theta + h * d.theta};
+      return State{q.x + h * d.x, q.v + h * d.v, q.theta + h * d.theta, q.luff + h * d.luff};
     };
     const int steps = static_cast<int>(std::ceil((segment.end_s - t) / 1e-4));
     const double dt = steps > 0 ? (segment.end_s - t) / steps : 0.0;
@@ -62,16 +71,63 @@ PlanarFlight fly_planar(const std::vector<RateSegment>& segments, double cable_m
       s.x += dt / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
       s.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
       s.theta += dt * segment.rate_rad_s;
-      f.peak_rad =
-          std::max(f.peak_rad, std::abs(s.x - std::polar(kTipRadius_m, s.theta)) / cable_m);
+      s.luff += dt * segment.luff_rate_rad_s;
+      f.peak_rad = std::max(f.peak_rad, std::abs(s.x - tip(s)) / cable_m);
     }
     t = std::max(t, segment.end_s);
   }
   // At rest the tip stands still: the swing's amplitude from offset and rate.
-  const Complex offset = s.x - std::polar(kTipRadius_m, s.theta);
+  const Complex offset = s.x - tip(s);
   f.residual_rad = std::sqrt(std::norm(offset) + std::norm(s.v) / w2) / cable_m;
   f.travel_rad = s.theta;
+  f.luff_travel_rad = s.luff - kLuff_rad;
   return f;
+}
+
+// Slew and luff pulses from the boom at kLuff_rad, both axes at the slew's speed, an excursion
+// of at most 3 deg.
+SlewLuffSetup plane_setup(double slew_deg, double luff_deg, double cable_m) {
+  SlewLuffSetup s;
+  s.slew_travel_rad = deg_to_rad(slew_deg);
+  s.slew_speed_rad_s = kSpeed_rad_s;
+  s.luff_start_rad = kLuff_rad;
+  s.luff_travel_rad = deg_to_rad(luff_deg);
+  s.luff_speed_rad_s = kSpeed_rad_s;
+  s.max_excursion_rad = deg_to_rad(3.0);
+  s.boom_length_m = kBoom_m;
+  s.cable_m = cable_m;
+  s.gravity_mps2 = kG;
+  return s;
+}
+
+PlanarFlight fly_plane(const SlewLuffPulses& plan, const SlewLuffSetup& setup) {
+  struct Edge {
+    double at_s, slew_rad_s, luff_rad_s;
+  };
+  std::vector<Edge> edges;
+  for (const SlewPulse& p : plan.slew) {
+    edges.push_back({p.start_s, setup.slew_speed_rad_s, 0.0});
+    edges.push_back({p.end_s, -setup.slew_speed_rad_s, 0.0});
+  }
+  for (std::size_t k = 0; k < plan.luff.size(); ++k) {
+    const double rate = luff_pulse_sign(setup, static_cast<int>(k)) * setup.luff_speed_rad_s;
+    edges.push_back({plan.luff[k].start_s, 0.0, rate});
+    edges.push_back({plan.luff[k].end_s, 0.0, -rate});
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& l, const Edge& r) { return l.at_s < r.at_s; });
+  std::vector<RateSegment> segments;
+  double slew = 0.0, luff = 0.0;
+  for (const Edge& e : edges) {
+    segments.push_back({e.at_s, slew, luff});
+    slew += e.slew_rad_s;
+    luff += e.luff_rad_s;
+  }
+  return fly_planar(segments, setup.cable_m);
+}
+
+double plan_end_s(const SlewLuffPulses& plan) {
+  return std::max(plan.slew.back().end_s, plan.luff.back().end_s);
 }
 
 PlanarFlight fly_train(const std::vector<SlewPulse>& train, double cable_m) {
@@ -145,6 +201,52 @@ TEST(SlewPulseTrain, ExcessOverTheTravelTime) {
   EXPECT_NEAR(excess_of(180.0), 1.0 / 3.0, 0.05);
   EXPECT_GT(excess_of(2.0), 0.9);
   EXPECT_GT(excess_of(5.0), excess_of(20.0));
+}
+
+TEST(SlewLuffPulses, LeaveThePlanarPendulumAtRest) {
+  for (double cable_m : {0.5, 1.0, 1.5}) {
+    for (const auto& [slew_deg, luff_deg] : {std::pair{3.0, 0.0}, {10.0, 0.0}, {20.0, 0.0},
+                                             {40.0, 0.0}, {-30.0, 20.0}, {60.0, -25.0},
+                                             {5.0, 30.0}}) {
+      const SlewLuffSetup setup = plane_setup(slew_deg, luff_deg, cable_m);
+      const auto plan = slew_luff_pulses(setup);
+      ASSERT_TRUE(plan.has_value()) << slew_deg << " " << luff_deg;
+      const PlanarFlight f = fly_plane(*plan, setup);
+      std::printf("cable %.1f m, slew %5.1f deg, luff %5.1f deg: ends %.3f s, residual %.1e\n",
+                  cable_m, slew_deg, luff_deg, plan_end_s(*plan), f.residual_rad / f.peak_rad);
+      EXPECT_NEAR(f.travel_rad, std::abs(setup.slew_travel_rad), 1e-9);
+      EXPECT_NEAR(f.luff_travel_rad, setup.luff_travel_rad, 1e-9);
+      EXPECT_LT(f.residual_rad, 1e-6 * f.peak_rad) << slew_deg << " " << luff_deg;
+      EXPECT_LT(slew_luff_residual(setup, *plan), 1e-8);
+      if (luff_deg == 0.0) {  // an excursion: out, then back as far, within its bound
+        ASSERT_EQ(plan->luff.size(), 2u);
+        const double out_rad = (plan->luff[0].end_s - plan->luff[0].start_s) * kSpeed_rad_s;
+        EXPECT_LE(out_rad, setup.max_excursion_rad + 1e-9);
+        EXPECT_LE(plan->luff[0].end_s, plan->luff[1].start_s + 1e-9);
+      }
+    }
+  }
+}
+
+// With the radial motion the tip can follow the chord instead of the circle, and a slew alone
+// takes what the straight line's optimum takes where the pulses on the circle need up to a
+// period more.
+TEST(SlewLuffPulses, ASlewAloneEndsWithTheStraightLinesOptimumWhereTheCircleNeedsMore) {
+  const double cable_m = 1.0, period = period_s(cable_m);
+  for (double slew_deg : {3.0, 10.0, 20.0}) {
+    const SlewLuffSetup setup = plane_setup(slew_deg, 0.0, cable_m);
+    const auto plan = slew_luff_pulses(setup);
+    ASSERT_TRUE(plan.has_value()) << slew_deg;
+    const double straight_s =
+        speed_limited_optimum(setup.slew_travel_rad / kSpeed_rad_s,
+                              CableRamp{cable_m, cable_m, 0.0}, kG).duration_s;
+    const double circle_s =
+        slew_pulse_train(setup.slew_travel_rad, kSpeed_rad_s, cable_m, kG)->back().end_s;
+    std::printf("%4.1f deg: with the excursion %.3f s, straight line %.3f s, circle %.3f s\n",
+                slew_deg, plan_end_s(*plan), straight_s, circle_s);
+    EXPECT_LE(plan_end_s(*plan), straight_s + 0.01) << slew_deg;
+    EXPECT_LT(plan_end_s(*plan), circle_s - 0.3 * period) << slew_deg;
+  }
 }
 
 }  // namespace

@@ -2,10 +2,13 @@
 // (three axes, slew and luff, slew only, luff only, hoist only, 1-3 deg moves; both saturation
 // modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
-// maneuver; and a long slew under saturation: avoid, whose servo cannot be drained and so cannot
-// hold the joint in time, is reported as infeasible, naming the tolerance it misses.
+// maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
+// straight line's optimum; and a long slew under saturation: avoid, whose servo cannot be drained
+// and so cannot hold the joint in time, is reported as infeasible, naming the tolerance it misses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -116,6 +119,34 @@ TEST(Workspace, ABoundBelowTheShortestPlanIsReportedNotMet) {
   const ManeuverResult res = optimize(r);
   EXPECT_FALSE(res.solver.feasible);
   ASSERT_FALSE(res.solver.violations.empty());
+}
+
+// On its circle the tip's swing turns away from the slew's stop: the slew's own timing needs
+// D + 0.5 T at 20 deg and D + 0.9 T at 5 deg (slew_pulse_train_test.cpp), beyond
+// Y2 = max(D + 0.4 T, D / 2 + 0.6 T). A luff excursion of a degree or so lets the tip cut the
+// chord, where the straight line's optimum applies (slew_luff_pulses.hpp).
+TEST(Workspace, ASlewAloneLuffsOutAndBackToEndWithinY2) {
+  for (const Case& c : {Case{{0.0, 45.0, 1.0}, {20.0, 45.0, 1.0}, kAllowed},
+                        Case{{30.0, 60.0, 0.6}, {25.0, 60.0, 0.6}, kAllowed},
+                        Case{{-90.6, 42.5, 1.31}, {-73.3, 42.5, 1.31}, kAvoid}}) {
+    const ManeuverRequest r = request(c);
+    const ManeuverResult res = optimize(r);
+    const double d = requested_distance(r, Axis::slew);
+    const double travel_s = std::abs(d) / yardstick_speed(r, Axis::slew, d);
+    const double period_s = 2.0 * kPi * std::sqrt(c.start[2] / r.model.geometry.gravity_mps2);
+    const double y2_s = std::max(travel_s + 0.4 * period_s, 0.5 * travel_s + 0.6 * period_s);
+    SCOPED_TRACE(testing::Message() << "slew " << c.start[0] << " -> " << c.end[0] << ": "
+                                    << res.duration_s << " s, Y2 " << y2_s << " s");
+    EXPECT_TRUE(res.solver.feasible);
+    EXPECT_LE(res.duration_s, y2_s);
+    EXPECT_TRUE(res.plan.axis[static_cast<int>(Axis::luff)].active);
+    // Flown again: the luff is back where it started and holds there.
+    const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
+    ASSERT_TRUE(m.completed);
+    EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
+    EXPECT_LE(m.held_joint_error[static_cast<int>(Axis::luff)], r.position_tolerance_rad);
+    EXPECT_LE(m.held_joint_error[static_cast<int>(Axis::slew)], r.position_tolerance_rad);
+  }
 }
 
 TEST(Workspace, ALongSlewUnderAvoidCannotBeHeldInTimeAndSaysSo) {

@@ -38,6 +38,16 @@ SpeedLimitedOptimum speed_limited_optimum(double travel_s, const CableRamp& cabl
                                           double gravity_mps2, int intervals = 600,
                                           double resolution_s = 1e-3);
 
+// A full-speed run of an optimum's rate history, s.
+struct FullSpeedRun {
+  double start_s{0.0};
+  double end_s{0.0};
+};
+
+// The full-speed runs of an optimum's rate history; a partial interval at a run's edge shortens
+// the run by what it lacks, so the runs keep the travel.
+std::vector<FullSpeedRun> full_speed_runs(const SpeedLimitedOptimum& opt);
+
 // The request's reference duration: the longest of the moving axes' speed-limited optima, the
 // hoist travelling at its speed limit from t = 0 (which sets the cable for slew and luff) and
 // taking its own travel time. Speed limits are the saturated joint speeds (kLinearRangeFraction
