@@ -48,6 +48,8 @@ PulseFamily::PulseFamily(const ManeuverRequest& r)
   }
   luff_still_ = axes_[static_cast<int>(Axis::slew)].active &&
                 !axes_[static_cast<int>(Axis::luff)].active;
+  in_plane_ = axes_[static_cast<int>(Axis::slew)].active ||
+              axes_[static_cast<int>(Axis::luff)].active;
   if (luff_still_) {
     const auto both_ways = [&](auto speed) {
       return std::min(speed(r, Axis::luff, 1.0), speed(r, Axis::luff, -1.0));
@@ -59,15 +61,13 @@ PulseFamily::PulseFamily(const ManeuverRequest& r)
 }
 
 std::vector<double> PulseFamily::seed(double fraction) const {
-  if (!axes_[static_cast<int>(Axis::slew)].active) {
-    return seed_from(fraction, SlewSeed::straight_line);
-  }
+  if (!in_plane_) return seed_from(fraction, SlewSeed::straight_line);
   std::vector<double> x = seed_from(fraction, SlewSeed::plane);
   return x.empty() ? seed_from(fraction, SlewSeed::straight_line) : x;
 }
 
 std::optional<std::vector<double>> PulseFamily::other_seed(double fraction, int k) const {
-  if (!axes_[static_cast<int>(Axis::slew)].active) return std::nullopt;
+  if (!in_plane_) return std::nullopt;
   // seed() made the plane's seed first, or found none and seeded the straight line.
   const auto plane = seeds_.find({fraction, SlewSeed::plane});
   const bool found = plane != seeds_.end() && !plane->second.first.empty();
@@ -77,6 +77,7 @@ std::optional<std::vector<double>> PulseFamily::other_seed(double fraction, int 
       luff_still_ ? std::vector{SlewSeed::planar, SlewSeed::straight_line}
                   : std::vector{SlewSeed::straight_line, SlewSeed::planar};
   if (!found) std::erase(others, SlewSeed::straight_line);
+  if (!axes_[static_cast<int>(Axis::slew)].active) std::erase(others, SlewSeed::planar);
   if (k >= static_cast<int>(others.size())) return std::nullopt;
   return seed_from(fraction, others[k]);
 }

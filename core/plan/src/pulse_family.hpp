@@ -1,13 +1,12 @@
 // Speed-limited pulses as a min_time family (Basis::piecewise_linear): per moving axis a train
 // of trapezoidal pulses at the coast speed, each with its start and end time as unknowns (the
-// ramps centred on them), then one hold after the last axis' end. Seeded from the speed-limited
-// optimum of the linear pendulum (reference_duration.hpp) at that coast speed, with the
-// dead-zone shortfall added to the travel, and a moving slew also from the planar pendulum's
-// pulse train (slew_pulse_train.hpp), and first from slew and luff pulses solved in the plane
-// (slew_luff_pulses.hpp; a slew alone's luff goes out and back). The hoist, which does not swing
-// the payload, is one pulse. An
-// axis whose servo would end its pulses with a position error beyond its rest band gets drain
-// spikes (drain_spike.hpp).
+// ramps centred on them), then one hold after the last axis' end. Seeded first from slew and
+// luff pulses solved in the plane (slew_luff_pulses.hpp; a slew alone's luff goes out and back),
+// then from the speed-limited optimum of the linear pendulum (reference_duration.hpp) at that
+// coast speed, with the dead-zone shortfall added to the travel, and a moving slew also from the
+// planar pendulum's pulse train (slew_pulse_train.hpp). The hoist, which does not swing the
+// payload, is one pulse. An axis whose servo would end its pulses with a position error beyond
+// its rest band gets drain spikes (drain_spike.hpp).
 #pragma once
 
 #include <map>
@@ -23,8 +22,8 @@ class PulseFamily final : public SolveFamily {
   explicit PulseFamily(const ManeuverRequest& r);
   const char* name() const override { return "speed-limited pulses"; }
   std::vector<double> seed(double fraction) const override;
-  // A moving slew's other seeds: the straight-line optimum's and the planar train's (each wins
-  // some long slews, where a slew alone's excursion is capped small).
+  // The other seeds: the straight-line optimum's and, for a moving slew, the planar train's
+  // (each wins some long slews, where a slew alone's excursion is capped small).
   std::optional<std::vector<double>> other_seed(double fraction, int k) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
   // The last pulse's end plus the hold (drain spikes follow it on the sample grid).
@@ -34,8 +33,8 @@ class PulseFamily final : public SolveFamily {
   std::vector<double> pulls(const std::vector<double>& x) const override;
 
  private:
-  // How a moving slew is seeded: from the straight line's speed-limited optimum, from the planar
-  // train, or with the luff from both axes' pulses solved in the plane.
+  // How the slew and the luff are seeded: from the straight line's speed-limited optimum, from
+  // the planar train (the slew), or from both axes' pulses solved in the plane.
   enum class SlewSeed { straight_line, planar, plane };
   struct AxisLayout {
     int axis{0};
@@ -58,6 +57,8 @@ class PulseFamily final : public SolveFamily {
   // A slew whose luff stays where it is (a slew alone, or with the hoist): its luff goes out and
   // back in the plane's seed.
   bool luff_still_{false};
+  // The slew or the luff moves: the plane's seed applies.
+  bool in_plane_{false};
   // That luff as its excursion moves it: both directions' speed limit and the joint tolerance.
   AxisSetup excursion_luff_{};
   // Pulse times and the hold stay within the request's own time horizon (the one without

@@ -16,7 +16,6 @@ using Complex = std::complex<double>;
 
 // Residual (in kicks) and travel errors (in rad) that count as met.
 constexpr double kConditionTolerance = 1e-8;
-constexpr int kConditions = 6;  // both circular modes (real, imaginary), both axes' travel
 
 // The problem in the pendulum's phase s = W t. Unknowns: the slew pulses' starts, their ends,
 // the luff pulses' starts, their ends, then the plan's end.
@@ -37,6 +36,13 @@ struct Problem {
   int luff_end(int j) const { return 2 * slew_pulses + luff_pulses + j; }
   int end() const { return 2 * (slew_pulses + luff_pulses); }
   int unknowns() const { return end() + 1; }
+  // Without the slew the tip moves on a line through the slew axis and the two circular modes
+  // are each other's conjugates: one of them, and the luff's travel.
+  int conditions() const { return slew_pulses > 0 ? 6 : 3; }
+  // One speed step's kick: the slew's at the start radius, else the luff's there.
+  double kick() const {
+    return slew_pulses > 0 ? slew_rate : luff_rate * boom_over_radius * std::sin(luff_start);
+  }
 };
 
 // integral_0^h e^(i k t) dt
@@ -53,7 +59,7 @@ struct RateEdge {
 };
 
 // Both circular modes integral v e^(i (theta -+ s)) ds of the tip velocity over the start
-// radius, divided by the slew rate (in kicks); `travel` gets both axes' travel.
+// radius, divided by a speed step's (in kicks); `travel` gets both axes' travel.
 std::array<Complex, 2> mode_sums(const Problem& p, const double* x, double travel[2]) {
   std::vector<RateEdge> edges;
   for (int j = 0; j < p.slew_pulses; ++j) {
@@ -91,7 +97,7 @@ std::array<Complex, 2> mode_sums(const Problem& p, const double* x, double trave
   }
   travel[0] = theta;
   travel[1] = luff - p.luff_start;
-  for (Complex& m : modes) m /= p.slew_rate;
+  for (Complex& m : modes) m /= p.kick();
   return modes;
 }
 
@@ -100,6 +106,10 @@ void condition_values(const Problem& p, const double* x, double* out) {
   const std::array<Complex, 2> modes = mode_sums(p, x, travel);
   out[0] = modes[0].real();
   out[1] = modes[0].imag();
+  if (p.slew_pulses == 0) {
+    out[2] = travel[1] - p.luff_travel;
+    return;
+  }
   out[2] = modes[1].real();
   out[3] = modes[1].imag();
   out[4] = travel[0] - p.slew_travel;
@@ -112,7 +122,7 @@ detail::PulseProblem pulse_problem(const Problem& p, double max_excursion) {
   detail::PulseProblem out;
   out.unknowns = p.unknowns();
   out.objective = p.end();
-  out.condition_count = kConditions;
+  out.condition_count = p.conditions();
   out.conditions = [p](const double* x, double* values) { condition_values(p, x, values); };
   out.condition_tolerance =
       kConditionTolerance * std::max({1.0, p.slew_travel, std::abs(p.luff_travel)});
@@ -167,8 +177,9 @@ double luff_pulse_sign(const SlewLuffSetup& setup, int k) {
 }
 
 std::optional<SlewLuffPulses> slew_luff_pulses(const SlewLuffSetup& setup) {
-  if (!(setup.slew_speed_rad_s > 0.0) || !(setup.luff_speed_rad_s > 0.0) ||
-      !(setup.cable_m > 0.0) || setup.slew_travel_rad == 0.0) {
+  if ((setup.slew_travel_rad != 0.0 && !(setup.slew_speed_rad_s > 0.0)) ||
+      !(setup.luff_speed_rad_s > 0.0) || !(setup.cable_m > 0.0) ||
+      (setup.slew_travel_rad == 0.0 && setup.luff_travel_rad == 0.0)) {
     return std::nullopt;
   }
   const double omega = std::sqrt(setup.gravity_mps2 / setup.cable_m);
@@ -186,7 +197,7 @@ std::optional<SlewLuffPulses> slew_luff_pulses(const SlewLuffSetup& setup) {
     guess[p.slew_start(j)] = omega * slew_runs[j].start_s;
     guess[p.slew_end(j)] = omega * slew_runs[j].end_s;
   }
-  const double slew_end = guess[p.slew_end(p.slew_pulses - 1)];
+  const double slew_end = p.slew_pulses > 0 ? guess[p.slew_end(p.slew_pulses - 1)] : 0.0;
   // Luff guesses as (start, end) per pulse in phase.
   std::vector<std::vector<std::pair<double, double>>> luff_guesses;
   if (excursion) {
@@ -206,9 +217,13 @@ std::optional<SlewLuffPulses> slew_luff_pulses(const SlewLuffSetup& setup) {
       }
     }
   } else {
-    // The luff's own optimum from the start, ending with the slew, and centred on it.
+    // The luff's own optimum from the start, ending with the slew, and centred on it (a luff
+    // alone: from the start).
     const double luff_end = omega * luff_runs.back().end_s;
-    for (double shift : {0.0, slew_end - luff_end, 0.5 * (slew_end - luff_end)}) {
+    const std::vector<double> shifts =
+        p.slew_pulses > 0 ? std::vector{0.0, slew_end - luff_end, 0.5 * (slew_end - luff_end)}
+                          : std::vector{0.0};
+    for (double shift : shifts) {
       std::vector<std::pair<double, double>> pulses;
       for (const FullSpeedRun& run : luff_runs) {
         pulses.push_back({std::max(0.0, omega * run.start_s + shift),

@@ -127,7 +127,7 @@ PlanarFlight fly_plane(const SlewLuffPulses& plan, const SlewLuffSetup& setup) {
 }
 
 double plan_end_s(const SlewLuffPulses& plan) {
-  return std::max(plan.slew.back().end_s, plan.luff.back().end_s);
+  return std::max(plan.slew.empty() ? 0.0 : plan.slew.back().end_s, plan.luff.back().end_s);
 }
 
 PlanarFlight fly_train(const std::vector<SlewPulse>& train, double cable_m) {
@@ -207,7 +207,7 @@ TEST(SlewLuffPulses, LeaveThePlanarPendulumAtRest) {
   for (double cable_m : {0.5, 1.0, 1.5}) {
     for (const auto& [slew_deg, luff_deg] : {std::pair{3.0, 0.0}, {10.0, 0.0}, {20.0, 0.0},
                                              {40.0, 0.0}, {-30.0, 20.0}, {60.0, -25.0},
-                                             {5.0, 30.0}}) {
+                                             {5.0, 30.0}, {0.0, 30.0}, {0.0, -25.0}}) {
       const SlewLuffSetup setup = plane_setup(slew_deg, luff_deg, cable_m);
       const auto plan = slew_luff_pulses(setup);
       ASSERT_TRUE(plan.has_value()) << slew_deg << " " << luff_deg;
@@ -225,6 +225,36 @@ TEST(SlewLuffPulses, LeaveThePlanarPendulumAtRest) {
         EXPECT_LE(plan->luff[0].end_s, plan->luff[1].start_s + 1e-9);
       }
     }
+  }
+}
+
+// A luff alone moves the tip radially at boom sin(luff) times its rate: the joint's
+// straight-line optimum (equal speed steps half a period apart) kicks the payload unequally at
+// its start and stop once the luff sweeps a wide angle, and swings on beyond the 1 % tolerance;
+// the pulses solved in the plane do not.
+TEST(SlewLuffPulses, ALuffAloneOverAWideAngleNeedsItsOwnGeometry) {
+  const double cable_m = 1.0;
+  for (double luff_deg : {-25.0, 30.0}) {
+    const SlewLuffSetup setup = plane_setup(0.0, luff_deg, cable_m);
+    const SpeedLimitedOptimum opt =
+        speed_limited_optimum(std::abs(setup.luff_travel_rad) / kSpeed_rad_s,
+                              CableRamp{cable_m, cable_m, 0.0}, kG);
+    std::vector<RateSegment> segments;
+    for (std::size_t k = 0; k < opt.rate_fraction.size(); ++k) {
+      segments.push_back({opt.interval_s * static_cast<double>(k + 1), 0.0,
+                          std::copysign(kSpeed_rad_s, luff_deg) * opt.rate_fraction[k]});
+    }
+    const PlanarFlight straight = fly_planar(segments, cable_m);
+    const auto plan = slew_luff_pulses(setup);
+    ASSERT_TRUE(plan.has_value()) << luff_deg;
+    const PlanarFlight planned = fly_plane(*plan, setup);
+    const double straight_pct = 100.0 * straight.residual_rad / straight.peak_rad;
+    std::printf("luff %+.0f deg from 45: joint-space optimum %.2f %% of the peak, in the plane "
+                "%.1e %%\n", luff_deg, straight_pct,
+                100.0 * planned.residual_rad / planned.peak_rad);
+    EXPECT_NEAR(straight.luff_travel_rad, setup.luff_travel_rad, 1e-9);
+    EXPECT_GT(straight_pct, 1.0) << luff_deg;
+    EXPECT_LT(planned.residual_rad, 1e-6 * planned.peak_rad) << luff_deg;
   }
 }
 

@@ -47,12 +47,14 @@ double luff_pulse_sign(const SlewLuffSetup& setup, int k);
 
 // The shortest such plan found from the straight line's speed-limited optimum of each axis
 // (reference_duration.hpp) as first guesses that turns both axes by their travel and leaves the
-// linear pendulum at rest, an excursion within max_excursion_rad. Empty where the search finds
-// none (also for a slew that does not move).
+// linear pendulum at rest, an excursion within max_excursion_rad. A luff alone moves the tip on
+// a line through the slew axis, at a speed that changes with sin(luff): one mode's two real
+// conditions. Empty where the search finds none (or neither axis moves).
 std::optional<SlewLuffPulses> slew_luff_pulses(const SlewLuffSetup& setup);
 
-// The residual of such a plan on the linear model, in units of one slew speed step's kick at the
-// start radius: the larger of the two circular modes' magnitudes over (radius slew speed / W).
+// The residual of such a plan on the linear model, in units of one speed step's kick at the start
+// (the slew's, or a luff alone's): the larger of the two circular modes' magnitudes over
+// (tip speed / W).
 double slew_luff_residual(const SlewLuffSetup& setup, const SlewLuffPulses& plan);
 
 }  // namespace swingfree
