@@ -39,9 +39,11 @@ TEST(PlansFlownOnTheIndependentEngine, MeetTheirTolerancesThere) {
       {"luff 30 -> 70 deg", at(10.0, 30.0, 1.0), at(10.0, 70.0, 1.0)},
       {"hoisting", at(0.0, 45.0, 1.2), at(30.0, 55.0, 0.8)},
       {"2 deg slew", at(158.09, 65.60, 1.22), at(160.09, 65.60, 1.22)},
-      // Slews alone seeded from the planar pulse train (slew_pulse_train.hpp).
+      // Slews alone, the luff going out and back (slew_luff_pulses.hpp).
       {"slew 20 deg", at(0.0, 45.0, 1.0), at(20.0, 45.0, 1.0)},
       {"slew -40 deg, 0.57 m", at(55.64, 54.57, 0.57), at(14.81, 54.57, 0.57)},
+      // A wide luff move, seeded in its own geometry.
+      {"luff 23 -> 78 deg, 1.24 m", at(-40.0, 23.35, 1.24), at(-40.0, 77.59, 1.24)},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
