@@ -60,6 +60,8 @@ std::vector<NumberField<AxisEffects>> drive_fields(Axis axis) {
       {"rate_min", &AxisEffects::rate_min, joint, Range{-kInf, 0.0, true, true}, rate_unit},
       {"lag", &AxisEffects::lag_s, 1.0, Range::non_negative(), "s"},
       {"coulomb_friction", &AxisEffects::coulomb_friction_V, 1.0, Range::non_negative(), "V"},
+      {"coulomb_friction_width", &AxisEffects::coulomb_friction_width_rad_s, deg_to_rad(1.0),
+       Range::positive(), "deg/s"},
       {"backlash", &AxisEffects::backlash, joint, Range::non_negative(), joint_unit},
       {"scale", &AxisEffects::scale, 1.0, Range::positive(), ""},
   };

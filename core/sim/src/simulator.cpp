@@ -40,9 +40,8 @@ struct Layout {
   using State = std::array<double, kSwingBase + 4>;
 };
 
-// Coulomb friction switches sign smoothly across this band of motor speed, so that the ODE stays
-// smooth enough for the fixed step (its stiffness is Km * F / (tau * band)).
-constexpr double kFrictionBand_rad_s = 2.0;
+// The shortest step a run takes, as a share of the caller's step bound (SimulationOptions).
+constexpr double kMinStepShare = 1.0 / 16.0;
 
 // What one axis needs during a run, resolved once at its start.
 struct AxisDrive {
@@ -161,7 +160,7 @@ class RunDynamics {
       const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
       double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
       if (kLayout == StateLayout::full && e.coulomb_friction_V != 0.0) {
-        v_m -= e.coulomb_friction_V * std::tanh(motor_rate / kFrictionBand_rad_s);
+        v_m -= e.coulomb_friction_V * std::tanh(motor_rate / e.coulomb_friction_width_rad_s);
       }
       const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
       dx[kMotorAngle] = motor_rate;
@@ -285,7 +284,12 @@ class Integration final : public detail::ResumableRun {
               double max_step_s)
       : dyn_(model, start), sample_hz_(sample_hz) {
     const double sample_dt = 1.0 / sample_hz;
-    h_nominal_ = sample_dt / std::ceil(sample_dt / max_step_s - 1e-9);
+    // Within the servo loops' stable step, but not below kMinStepShare of the caller's bound: a
+    // model that needs less (a motor of microseconds) diverges, as its run then says, rather
+    // than taking unbounded time.
+    const double step_s =
+        std::max(std::min(max_step_s, servo_stable_step_s(model)), kMinStepShare * max_step_s);
+    h_nominal_ = sample_dt / std::ceil(sample_dt / step_s - 1e-9);
     const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
     x_[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
     x_[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
@@ -394,6 +398,25 @@ std::unique_ptr<detail::ResumableRun> detail::make_resumable_run(const CraneMode
     return std::make_unique<Integration<StateLayout::compact>>(model, start, sample_hz, max_step_s);
   }
   return std::make_unique<Integration<StateLayout::full>>(model, start, sample_hz, max_step_s);
+}
+
+double servo_stable_step_s(const CraneModel& model) {
+  if (model.actuators.model != ActuatorModel::servo) return HUGE_VAL;
+  double step = HUGE_VAL;
+  for (int a = 0; a < kAxisCount; ++a) {
+    const ServoParams& p = model.actuators.servo[a];
+    const AxisEffects& e = model.effects.axis[a];
+    // The fast pole of tau s^2 + (1 + Km Kp) s + Km KI is about -(1 + Km Kp) / tau; coulomb
+    // friction adds its slope at rest, Km F / width. Keep h |pole| below 2.5 (RK4's real-axis
+    // limit is 2.78).
+    double slope = 1.0 + p.km_rad_per_V_s * p.kp_V_s_per_rad;
+    if (e.coulomb_friction_V > 0.0 && e.coulomb_friction_width_rad_s > 0.0) {
+      slope += p.km_rad_per_V_s * e.coulomb_friction_V / e.coulomb_friction_width_rad_s;
+    }
+    const double pole = slope / p.tau_s;
+    if (pole > 0.0) step = std::min(step, 2.5 / pole);
+  }
+  return step;
 }
 
 SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,

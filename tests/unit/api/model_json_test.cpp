@@ -272,7 +272,9 @@ TEST(ModelJson, TypedDecimalsAreWrittenAsTyped) {
     }
     in["geometry"]["boom_length"] = typed(2.37);
     in["effects"] = {{"initial_swing", {{"tangential", typed(3.0)}, {"radial", typed(-2.0)}}},
-                     {"drive", {{"slew", {{"rate_max", typed(13.0)}, {"backlash", typed(0.2)}}},
+                     {"drive", {{"slew", {{"rate_max", typed(13.0)}, {"backlash", typed(0.2)},
+                                         {"coulomb_friction", typed(0.6)},
+                                         {"coulomb_friction_width", typed(40.0)}}},
                                 {"hoist", {{"rate_bias", typed(0.004)}}}}}};
     const CraneModel m = model_from_json(in);
     json out = model_to_json(m);
@@ -285,6 +287,8 @@ TEST(ModelJson, TypedDecimalsAreWrittenAsTyped) {
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(b[i], a[i]) << "digits " << digits;
     EXPECT_EQ(again.effects.of(Axis::slew).rate_max, m.effects.of(Axis::slew).rate_max);
     EXPECT_EQ(again.effects.of(Axis::slew).backlash, m.effects.of(Axis::slew).backlash);
+    EXPECT_EQ(again.effects.of(Axis::slew).coulomb_friction_width_rad_s,
+              m.effects.of(Axis::slew).coulomb_friction_width_rad_s);
     EXPECT_EQ(again.effects.of(Axis::hoist).rate_bias, m.effects.of(Axis::hoist).rate_bias);
   }
 }

@@ -117,5 +117,71 @@ TEST(ActuatorEffects, CoulombFrictionLowersTheSaturatedServoSpeed) {
   EXPECT_LT(log.samples[300].joint_rate[kSlew], servo_saturated_joint_speed(p, true));
 }
 
+TEST(ActuatorEffects, CoulombFrictionRoundsOverItsWidth) {
+  // A transition as wide as the saturated motor speed: there the friction costs F tanh(w / width),
+  // so the saturated motor speed w solves w = Km (Vmax + Vb - Vdz - F tanh(w / width)).
+  CraneModel model = paper_servo_model();
+  const double friction_V = 0.8, width_rad_s = 20.0;
+  model.effects.of(Axis::slew).coulomb_friction_V = friction_V;
+  model.effects.of(Axis::slew).coulomb_friction_width_rad_s = width_rad_s;
+  const RunLog log = run(model, constant_slew_rate(deg_to_rad(30.0), 10.0), 4.0);
+  const ServoParams& p = model.actuators.of(Axis::slew);
+  const double drive_V = p.v_max_V + p.v_bias_V - p.v_deadzone_V;
+  double lo = 0.0, hi = p.km_rad_per_V_s * drive_V;  // bisection on the motor speed
+  for (int i = 0; i < 100; ++i) {
+    const double w = 0.5 * (lo + hi);
+    (w < p.km_rad_per_V_s * (drive_V - friction_V * std::tanh(w / width_rad_s)) ? lo : hi) = w;
+  }
+  const double expected = lo / p.gear_ratio;
+  EXPECT_NEAR(log.samples[300].joint_rate[kSlew], expected, 1e-6 * expected);
+  // Between the frictionless speed and the speed with the full friction.
+  EXPECT_GT(expected, p.km_rad_per_V_s * (drive_V - friction_V) / p.gear_ratio * 1.01);
+}
+
+TEST(ActuatorEffects, SharpCoulombFrictionStaysStableAtTheDefaultStep) {
+  // A sign this sharp makes the motor's rest pole Km F / (tau width) = 1,900 1/s: RK4 at 2.5 ms
+  // would blow up there. The simulator steps within servo_stable_step_s, and the run agrees with
+  // one at a tenth of that step.
+  CraneModel model = paper_servo_model();
+  model.effects.of(Axis::slew).coulomb_friction_V = 1.5;
+  model.effects.of(Axis::slew).coulomb_friction_width_rad_s = 0.2;
+  EXPECT_LT(servo_stable_step_s(model), 0.0025);
+  const JointCommands commands = test::paper_table6_servo_commands();
+  const RunLog coarse = run(model, commands, 8.0);
+  SimulationOptions fine;
+  fine.duration_s = 8.0;
+  fine.max_step_s = 0.1 * servo_stable_step_s(model);
+  const RunLog reference = simulate_run(model, commands, test::paper_start(), fine);
+  ASSERT_EQ(coarse.status, SimulationStatus::completed);
+  ASSERT_EQ(coarse.samples.size(), reference.samples.size());
+  for (std::size_t k = 0; k < coarse.samples.size(); ++k) {
+    ASSERT_NEAR(coarse.samples[k].joint[kSlew], reference.samples[k].joint[kSlew], 1e-6) << k;
+    ASSERT_NEAR(coarse.samples[k].swing_tangential_rad, reference.samples[k].swing_tangential_rad,
+                1e-6)
+        << k;
+  }
+}
+
+TEST(ActuatorEffects, AMotorTooFastForASixteenthOfTheStepDiverges) {
+  // A 1 us motor needs a step of 0.3 us; the run takes no less than a sixteenth of its bound, so
+  // it blows up there and says so instead of taking 8,000 times as long.
+  CraneModel model = paper_servo_model();
+  model.actuators.of(Axis::slew).tau_s = 1e-6;
+  EXPECT_EQ(run(model, test::paper_table6_servo_commands(), 8.0).status,
+            SimulationStatus::diverged);
+}
+
+TEST(ActuatorEffects, StableStepFollowsTheServoPoleAndTheFrictionSlope) {
+  CraneModel model = paper_servo_model();
+  const ServoParams& p = model.actuators.of(Axis::slew);
+  const double pole = (1.0 + p.km_rad_per_V_s * p.kp_V_s_per_rad) / p.tau_s;  // the fastest axis
+  EXPECT_DOUBLE_EQ(servo_stable_step_s(model), 2.5 / pole);
+  model.effects.of(Axis::slew).coulomb_friction_V = 1.0;
+  model.effects.of(Axis::slew).coulomb_friction_width_rad_s = 0.5;
+  EXPECT_DOUBLE_EQ(servo_stable_step_s(model),
+                   2.5 / (pole + p.km_rad_per_V_s * 1.0 / 0.5 / p.tau_s));
+  EXPECT_EQ(servo_stable_step_s(paper_ideal_model()), HUGE_VAL);
+}
+
 }  // namespace
 }  // namespace swingfree

@@ -58,6 +58,9 @@ struct AxisEffects {
   double rate_min{-kNoRateLimit};
   double lag_s{0.0};              // first-order lag of the conditioned command
   double coulomb_friction_V{0.0};  // servo only: motor voltage lost to friction, against motion
+  // Servo only: the motor speed over which the friction changes sign, F tanh(motor rate / width)
+  // (rad/s of the motor); a real drive's transition is as unknown as its friction.
+  double coulomb_friction_width_rad_s{2.0};
   double backlash{0.0};           // lost motion on reversal (rad or m)
   double scale{1.0};              // joint motion per modeled actuator motion
 

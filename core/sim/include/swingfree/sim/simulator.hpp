@@ -23,8 +23,15 @@ struct StartConfiguration {
 struct SimulationOptions {
   double duration_s{0.0};     // simulated span, from t = 0
   double sample_hz{100.0};    // output samples at t = k / sample_hz, k = 0, 1, ...
-  double max_step_s{0.0025};  // integrator step bound; the step divides the sample interval
+  // Integrator step bound; the step divides the sample interval and never exceeds the model's
+  // servo_stable_step_s, unless that is below a sixteenth of this bound (then a sixteenth).
+  double max_step_s{0.0025};
 };
+
+// The largest fixed RK4 step at which the model's servo loops stay stable (HUGE_VAL for ideal
+// actuators): the motor's fast pole, made faster by the slope of a coulomb friction's rounded
+// sign (Km F / width). simulate() never steps longer, down to a sixteenth of its step bound.
+double servo_stable_step_s(const CraneModel& model);
 
 // One output sample. Joint values: slew and luff in rad, cable length in m (rates per s).
 struct Sample {
