@@ -20,6 +20,7 @@ std::pair<std::string, double> user_param(const EffectCandidate& c, const Effect
     case ParamUnit::joint: return angular(c) ? std::pair{p.name + "_deg", per_deg} : std::pair{p.name + "_m", 1.0};
     case ParamUnit::joint_rate:
       return angular(c) ? std::pair{p.name + "_deg_s", per_deg} : std::pair{p.name + "_m_s", 1.0};
+    case ParamUnit::motor_rate: return {p.name + "_motor_deg_s", per_deg};
     case ParamUnit::angle: return {p.name + "_deg", per_deg};
     case ParamUnit::volt: return {p.name + "_V", 1.0};
     case ParamUnit::second: return {p.name + "_s", 1.0};
@@ -37,6 +38,7 @@ std::string unit_text(const EffectCandidate& c, const EffectParam& p) {
   switch (p.unit) {
     case ParamUnit::joint: return angular(c) ? "°" : " m";
     case ParamUnit::joint_rate: return angular(c) ? "°/s" : " m/s";
+    case ParamUnit::motor_rate: return "°/s (motor)";
     case ParamUnit::angle: return "°";
     case ParamUnit::volt: return " V";
     case ParamUnit::second: return " s";

@@ -54,6 +54,13 @@ double saturation_voltage(const ServoParams& p, double joint_per_servo_rad, doub
   return v_m + (speed > 0.0 ? p.v_deadzone_V : -p.v_deadzone_V) - p.v_bias_V;
 }
 
+// The range of a coulomb friction's transition width, as shares of the fastest motor speed the
+// runs show: a transition wider than a third of the speeds the drive runs at is a viscous loss
+// more than a coulomb one, and one narrower than a hundredth of them is crossed within a sample
+// or two of these logs (a plain sign, as far as they can tell).
+constexpr double kFrictionWidthMinShare = 0.01;
+constexpr double kFrictionWidthMaxShare = 0.3;
+
 double shortest_cable_m(const std::vector<MeasuredRun>& runs) {
   double l = HUGE_VAL;
   for (const MeasuredRun& run : runs) {
@@ -119,7 +126,14 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
     add(EffectId::motor_lag, {{"lag", ParamUnit::second, 0.0, 1.0}});
   }
   add(EffectId::transport_delay, {{"transport_delay", ParamUnit::second, 0.0, 1.0}});
-  if (servo) add(EffectId::coulomb_friction, {{"coulomb_friction", ParamUnit::volt, 0.0, 2.0}});
+  if (servo) {
+    // The friction and the motor speed over which it changes sign, its width from the data.
+    const double peak_motor_rad_s = seen.peak() * p.gear_ratio / per_rad;
+    add(EffectId::coulomb_friction,
+        {{"coulomb_friction", ParamUnit::volt, 0.0, 2.0},
+         {"coulomb_friction_width", ParamUnit::motor_rate, kFrictionWidthMinShare * peak_motor_rad_s,
+          kFrictionWidthMaxShare * peak_motor_rad_s}});
+  }
   add(EffectId::backlash, {{"backlash", ParamUnit::joint, 0.0, hoist ? 0.02 : deg_to_rad(3.0)}});
   add(EffectId::gear_ratio, {{"scale", ParamUnit::ratio, 0.8, 1.25}});
 }
@@ -142,6 +156,7 @@ double& field(const EffectCandidate& c, const std::string& name, CraneModel& m) 
     if (name == "lag") return a.lag_s;
     if (name == "transport_delay") return a.transport_delay_s;
     if (name == "coulomb_friction") return a.coulomb_friction_V;
+    if (name == "coulomb_friction_width") return a.coulomb_friction_width_rad_s;
     if (name == "backlash") return a.backlash;
     if (name == "scale") return a.scale;
   }

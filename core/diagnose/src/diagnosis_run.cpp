@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swingfree/sim/simulator.hpp"
 #include "swingfree/sim/units.hpp"
 
 namespace swingfree {
@@ -241,15 +242,7 @@ std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run) {
 
 double stable_step_s(const CraneModel& model) {
   constexpr double kDefaultStep_s = 0.0025;
-  if (model.actuators.model != ActuatorModel::servo) return kDefaultStep_s;
-  double step = kDefaultStep_s;
-  for (const ServoParams& p : model.actuators.servo) {
-    // The fast pole of tau s^2 + (1 + Km Kp) s + Km KI is about -(1 + Km Kp) / tau; keep h|pole|
-    // below 2.5 (RK4's real-axis limit is 2.78).
-    const double pole = (1.0 + p.km_rad_per_V_s * p.kp_V_s_per_rad) / p.tau_s;
-    if (pole > 0.0) step = std::min(step, 2.5 / pole);
-  }
-  return step;
+  return std::min(kDefaultStep_s, servo_stable_step_s(model));
 }
 
 }  // namespace swingfree

@@ -14,6 +14,10 @@ namespace {
 constexpr double kBiasShiftMinV = 0.4;
 constexpr double kBiasShiftMaxV = 0.9;
 
+// The motor speed over which the independent engine's coulomb friction changes sign
+// (tests/independent_crane/src/drive.cpp): the truth a fitted width is held to.
+constexpr double kEngineFrictionWidth_rad_s = 0.7;
+
 }  // namespace
 
 bool applicable(EffectId effect, const CraneModel& nominal) {
@@ -94,6 +98,8 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
       break;
     case EffectId::coulomb_friction:
       set("coulomb_friction", chain.coulomb_friction_V, uniform(0.5, 1.2), 0.15);
+      set("coulomb_friction_width", chain.coulomb_friction_width_rad_s, kEngineFrictionWidth_rad_s,
+          0.2);
       break;
     case EffectId::backlash:
       set("backlash", chain.backlash, play * uniform(0.8, 2.0), play * 0.2);

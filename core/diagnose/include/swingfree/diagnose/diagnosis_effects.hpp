@@ -48,6 +48,7 @@ Stage effect_stage(EffectId e);
 enum class ParamUnit {
   joint,       // rad (slew, luff) or m (hoist)
   joint_rate,  // rad/s (slew, luff) or m/s (hoist)
+  motor_rate,  // rad/s of the axis' motor
   angle,       // rad
   volt,
   second,

@@ -85,8 +85,8 @@ double swing_noise_rms_rad(const MeasuredRun& run);
 // each axis' SI unit (rad, m). 0 for an axis whose log never changes.
 std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run);
 
-// The step the simulator needs for the model's servo poles: the default 2.5 ms, smaller for a
-// faster motor (RK4 is stable below 2.78 / |pole|).
+// The step the diagnosis simulates with: the default 2.5 ms, smaller for a faster motor or a
+// sharper coulomb friction (servo_stable_step_s).
 double stable_step_s(const CraneModel& model);
 
 }  // namespace swingfree
