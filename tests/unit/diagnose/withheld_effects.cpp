@@ -14,9 +14,21 @@ namespace {
 constexpr double kBiasShiftMinV = 0.4;
 constexpr double kBiasShiftMaxV = 0.9;
 
+// The servo amplifier limits withhold draws for a speed saturation, either way (V).
+constexpr double kLimitMinV = 5.0;
+constexpr double kLimitMaxV = 7.5;
+
 // The motor speed over which the independent engine's coulomb friction changes sign
 // (tests/independent_crane/src/drive.cpp): the truth a fitted width is held to.
 constexpr double kEngineFrictionWidth_rad_s = 0.7;
+
+// Drive-chain rates and lost motion per degree of slew or luff: the hoist pays out about
+// 0.004 m/s where the boom turns 1 deg/s in these maneuvers (0.1-0.2 m against 25-45 deg).
+double joint_unit(Axis axis) { return axis == Axis::hoist ? 0.004 : deg_to_rad(1.0); }
+
+// The rate limits withhold draws on ideal actuators, either way, in joint_unit per s.
+constexpr double kIdealLimitMin = 6.0;
+constexpr double kIdealLimitMax = 9.0;
 
 }  // namespace
 
@@ -37,8 +49,19 @@ double saturating_peak_rate(const CraneModel& model, Axis axis, double extra_bia
 }
 
 double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal) {
-  if (effect != EffectId::amplifier_bias || nominal.actuators.model != ActuatorModel::servo) return 0.0;
-  return saturating_peak_rate(nominal, axis, kBiasShiftMaxV);
+  const bool servo = nominal.actuators.model == ActuatorModel::servo;
+  if (effect == EffectId::amplifier_bias && servo) {
+    return saturating_peak_rate(nominal, axis, kBiasShiftMaxV);
+  }
+  if (effect == EffectId::speed_saturation) {
+    if (!servo) return 1.1 * kIdealLimitMax * joint_unit(axis);
+    // Past the saturated speeds of the highest limits withhold draws, both ways.
+    CraneModel highest = nominal;
+    highest.actuators.of(axis).v_max_V = kLimitMaxV;
+    highest.actuators.of(axis).v_min_V = -kLimitMaxV;
+    return saturating_peak_rate(highest, axis);
+  }
+  return 0.0;
 }
 
 // Longer than most: one switch case per library effect, a table of ranges best read in one piece.
@@ -53,9 +76,7 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
   AxisEffects& chain = w.truth.effects.of(axis);
   Effects& fx = w.truth.effects;
   const bool is_servo = nominal.actuators.model == ActuatorModel::servo;
-  // Drive-chain rates and lost motion per degree of slew or luff: the hoist pays out about
-  // 0.004 m/s where the boom turns 1 deg/s in these maneuvers (0.1-0.2 m against 25-45 deg).
-  const double unit = axis == Axis::hoist ? 0.004 : deg_to_rad(1.0);
+  const double unit = joint_unit(axis);
   const double play = axis == Axis::hoist ? 0.0025 : deg_to_rad(1.0);
   auto set = [&](const std::string& name, double& field, double value, double tolerance) {
     field = value;
@@ -64,11 +85,11 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
   switch (effect) {
     case EffectId::speed_saturation:
       if (is_servo) {
-        set("v_max", servo.v_max_V, uniform(5.0, 7.5), 0.3);
-        set("v_min", servo.v_min_V, -uniform(5.0, 7.5), 0.3);
+        set("v_max", servo.v_max_V, uniform(kLimitMinV, kLimitMaxV), 0.3);
+        set("v_min", servo.v_min_V, -uniform(kLimitMinV, kLimitMaxV), 0.3);
       } else {
-        set("rate_max", chain.rate_max, unit * uniform(6.0, 9.0), unit * 0.3);
-        set("rate_min", chain.rate_min, -unit * uniform(6.0, 9.0), unit * 0.3);
+        set("rate_max", chain.rate_max, unit * uniform(kIdealLimitMin, kIdealLimitMax), unit * 0.3);
+        set("rate_min", chain.rate_min, -unit * uniform(kIdealLimitMin, kIdealLimitMax), unit * 0.3);
       }
       break;
     case EffectId::dead_zone:

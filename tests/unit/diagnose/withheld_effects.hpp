@@ -36,7 +36,8 @@ bool applicable(EffectId effect, const CraneModel& nominal);
 // The lowest peak command (joint units per s; 0: any) of runs that can show `effect` on `axis`
 // of the nominal model. A servo's amplifier bias shows only while its amplifier saturates: below
 // that the position loop takes it out. Its runs drive the axis 10 % past the servo's saturated
-// speed with the largest bias withhold draws.
+// speed with the largest bias withhold draws. A speed limit shows only where the runs reach it:
+// its runs drive the axis 10 % past the highest limits withhold draws, both ways.
 double revealing_peak_rate(EffectId effect, Axis axis, const CraneModel& nominal);
 
 // 1.1 times the faster of a servo axis' two saturated joint speeds (joint units per s) with
