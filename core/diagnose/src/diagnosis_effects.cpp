@@ -89,11 +89,13 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
   const double per_rad = hoist ? nominal.geometry.drum_radius_m : 1.0;
   if (cmd.positive > 0.0 && seen.positive > 0.0) {
     voltages.push_back({"v_max", ParamUnit::volt, saturation_voltage(p, per_rad, lo_pos),
-                        saturation_voltage(p, per_rad, hi_pos), true});
+                        saturation_voltage(p, per_rad, hi_pos), true,
+                        saturation_voltage(p, per_rad, seen.positive)});
   }
   if (cmd.negative > 0.0 && seen.negative > 0.0) {
     voltages.push_back({"v_min", ParamUnit::volt, saturation_voltage(p, per_rad, -hi_neg),
-                        saturation_voltage(p, per_rad, -lo_neg), true});
+                        saturation_voltage(p, per_rad, -lo_neg), true,
+                        saturation_voltage(p, per_rad, -seen.negative)});
   }
   if (servo) {
     saturation = voltages;
@@ -101,11 +103,13 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
     // Ideal actuators: a limit above the peak command never acts.
     if (cmd.positive > 0.0 && seen.positive > 0.0) {
       saturation.push_back({"rate_max", ParamUnit::joint_rate, lo_pos,
-                            std::max(1.05 * cmd.positive, 1.5 * seen.positive), true});
+                            std::max(1.05 * cmd.positive, 1.5 * seen.positive), true,
+                            seen.positive});
     }
     if (cmd.negative > 0.0 && seen.negative > 0.0) {
       saturation.push_back({"rate_min", ParamUnit::joint_rate,
-                            -std::max(1.05 * cmd.negative, 1.5 * seen.negative), -lo_neg, true});
+                            -std::max(1.05 * cmd.negative, 1.5 * seen.negative), -lo_neg, true,
+                            -seen.negative});
     }
   }
   if (!saturation.empty()) add(EffectId::speed_saturation, std::move(saturation));

@@ -25,12 +25,15 @@ std::vector<double> to_values(const EffectCandidate& c, const double* x) {
   return v;
 }
 
+// Parameter i's value in the unit box, clamped to it.
+double to_box(const EffectCandidate& c, std::size_t i, double value) {
+  const double span = c.params[i].hi - c.params[i].lo;
+  return span > 0.0 ? std::clamp((value - c.params[i].lo) / span, 0.0, 1.0) : 0.0;
+}
+
 std::vector<double> to_box(const EffectCandidate& c, const std::vector<double>& values) {
   std::vector<double> x(values.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double span = c.params[i].hi - c.params[i].lo;
-    x[i] = span > 0.0 ? std::clamp((values[i] - c.params[i].lo) / span, 0.0, 1.0) : 0.0;
-  }
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = to_box(c, i, values[i]);
   return x;
 }
 
@@ -179,20 +182,23 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const st
         x0 = p;
       }
     }
-    // Limits: a scan of each from the best grid point finds the kink next to the flat.
+    // Limits: a scan of each from the best grid point finds the kink next to the flat; the
+    // value that just reaches the runs' fastest speed is a coarse point too.
     for (std::size_t i = 0; i < c.params.size(); ++i) {
       if (!c.params[i].limit) continue;
       std::vector<double> x = x0;
-      auto try_at = [&](int k) {
-        x[i] = static_cast<double>(k) / kLimitScanSteps;
+      auto try_box = [&](double xi) {
+        x[i] = xi;
         const double f = grid_cost(x.data());
         if (f < best_cost) {
           best_cost = f;
           x0 = x;
         }
       };
+      auto try_at = [&](int k) { try_box(static_cast<double>(k) / kLimitScanSteps); };
       constexpr int stride = kLimitScanSteps / kLimitCoarseSteps;
       for (int k = 0; k <= kLimitScanSteps; k += stride) try_at(k);
+      if (c.params[i].reached) try_box(to_box(c, i, *c.params[i].reached));
       const int centre = static_cast<int>(std::lround(x0[i] * kLimitScanSteps));
       for (int k = std::max(0, centre - stride + 1); k <= std::min(kLimitScanSteps, centre + stride - 1); ++k) {
         if (k % stride != 0) try_at(k);

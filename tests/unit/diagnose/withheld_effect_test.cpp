@@ -62,6 +62,21 @@ void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r
   EXPECT_GE(top.confidence, 0.5);
 }
 
+// Four runs of w's crane (maneuver seed `seed`) that saturate its slew both ways, diagnosed
+// against `nominal`; expects w recovered.
+DiagnosisReport expect_recovered_from_saturating_slew(const CraneModel& nominal,
+                                                      const testing::WithheldEffect& w,
+                                                      std::uint32_t seed) {
+  testing::SyntheticSpec spec;
+  spec.runs = 4;
+  spec.seed = seed;
+  spec.min_peak_rate[0] = testing::saturating_peak_rate(w.truth, Axis::slew);
+  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  const DiagnosisReport r = diagnose(nominal, runs);
+  expect_recovered(w, r, runs, spec);
+  return r;
+}
+
 class WithheldEffect : public ::testing::TestWithParam<int> {};
 
 TEST_P(WithheldEffect, IsNamedLocatedFittedAndShrinksTheHeldOutGap) {
@@ -122,14 +137,23 @@ TEST(WithheldEffectOnIdealActuators, AServoCraneIsTheServoModelWithItsOwnLimits)
   w.truth.actuators.of(Axis::slew).v_max_V = 7.5;
   w.truth.actuators.of(Axis::slew).v_min_V = -7.0;
   w.values = {{"v_max", {7.5, 0.3}}, {"v_min", {-7.0, 0.3}}};
-  testing::SyntheticSpec spec;
-  spec.runs = 4;
-  spec.seed = 23;
-  spec.min_peak_rate[0] = testing::saturating_peak_rate(w.truth, Axis::slew);
-  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
-  const DiagnosisReport r = diagnose(nominal, runs);
-  expect_recovered(w, r, runs, spec);
+  const DiagnosisReport r = expect_recovered_from_saturating_slew(nominal, w, 23);
   EXPECT_EQ(r.calibrated_model.actuators.model, ActuatorModel::servo);
+}
+
+TEST(MissingMechanism, ANominalWithoutSpeedLimitsGetsTheCranesBothWays) {
+  // The nominal servo model has no slew limits; the crane has the paper's (+-10 V). Every run
+  // saturates the slew both ways, most of them barely: each limit's kink lies a few per cent of
+  // its range from the speed the runs reach, between the coarse scan's points.
+  CraneModel nominal = paper_servo_model();
+  nominal.actuators.of(Axis::slew).v_max_V = 1000.0;
+  nominal.actuators.of(Axis::slew).v_min_V = -1000.0;
+  testing::WithheldEffect w;
+  w.effect = EffectId::speed_saturation;
+  w.axis = Axis::slew;
+  w.truth = paper_servo_model();
+  w.values = {{"v_max", {10.0, 0.3}}, {"v_min", {-10.0, 0.3}}};
+  expect_recovered_from_saturating_slew(nominal, w, 1037);
 }
 
 TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {

@@ -68,6 +68,10 @@ struct EffectParam {
   // A limit: beyond the value the runs reach the loss is flat, and the minimum sits at a kink
   // next to the flat, so the fit scans it finely before polishing.
   bool limit{false};
+  // A limit's value that holds the joint to the fastest speed the runs show (SI): where the kink
+  // lies if they saturate. It sits a few per cent of the range from its near end, between the
+  // coarse scan's points, so the scan tries it too.
+  std::optional<double> reached{};
 };
 
 // One candidate of the diagnosis: an effect, the axis it acts on and its bounded parameters.
