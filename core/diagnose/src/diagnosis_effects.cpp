@@ -135,8 +135,8 @@ void add_axis_candidates(const CraneModel& nominal, Axis axis, const RateRange& 
     const double peak_motor_rad_s = seen.peak() * p.gear_ratio / per_rad;
     add(EffectId::coulomb_friction,
         {{"coulomb_friction", ParamUnit::volt, 0.0, 2.0},
-         {"coulomb_friction_width", ParamUnit::motor_rate, kFrictionWidthMinShare * peak_motor_rad_s,
-          kFrictionWidthMaxShare * peak_motor_rad_s}});
+         {"coulomb_friction_width", ParamUnit::motor_rate,
+          kFrictionWidthMinShare * peak_motor_rad_s, kFrictionWidthMaxShare * peak_motor_rad_s}});
   }
   add(EffectId::backlash, {{"backlash", ParamUnit::joint, 0.0, hoist ? 0.02 : deg_to_rad(3.0)}});
   add(EffectId::gear_ratio, {{"scale", ParamUnit::ratio, 0.8, 1.25}});

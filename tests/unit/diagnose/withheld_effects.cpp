@@ -88,8 +88,10 @@ WithheldEffect withhold(EffectId effect, Axis axis, const CraneModel& nominal, s
         set("v_max", servo.v_max_V, uniform(kLimitMinV, kLimitMaxV), 0.3);
         set("v_min", servo.v_min_V, -uniform(kLimitMinV, kLimitMaxV), 0.3);
       } else {
-        set("rate_max", chain.rate_max, unit * uniform(kIdealLimitMin, kIdealLimitMax), unit * 0.3);
-        set("rate_min", chain.rate_min, -unit * uniform(kIdealLimitMin, kIdealLimitMax), unit * 0.3);
+        set("rate_max", chain.rate_max, unit * uniform(kIdealLimitMin, kIdealLimitMax),
+            unit * 0.3);
+        set("rate_min", chain.rate_min, -unit * uniform(kIdealLimitMin, kIdealLimitMax),
+            unit * 0.3);
       }
       break;
     case EffectId::dead_zone:
