@@ -225,6 +225,14 @@ EffectFit fit_effect(const DiagnosisData& data, const CraneModel& base, const st
   fit.values = to_values(c, outcome.x.data());
   fit.loss = outcome.cost;
   fit.status = nlopt_status_text(outcome.status);
+  // BOBYQA moves a start closer than its initial step to a bound onto the bound or a step away
+  // and never evaluates the start itself: a limit's kink a few per cent from its range's end is
+  // such a start. The polish keeps the start where it found nothing better.
+  const double start_loss = grid_cost(x0.data());
+  if (start_loss <= fit.loss) {
+    fit.values = to_values(c, x0.data());
+    fit.loss = start_loss;
+  }
   return fit;
 }
 

@@ -62,16 +62,17 @@ void expect_recovered(const testing::WithheldEffect& w, const DiagnosisReport& r
   EXPECT_GE(top.confidence, 0.5);
 }
 
-// Four runs of w's crane (maneuver seed `seed`) that saturate its slew both ways, diagnosed
-// against `nominal`; expects w recovered.
+// Four runs of w's crane (maneuver seed `seed`) that saturate its slew both ways, less the run
+// `left_out` if it is one of them, diagnosed against `nominal`; expects w recovered.
 DiagnosisReport expect_recovered_from_saturating_slew(const CraneModel& nominal,
                                                       const testing::WithheldEffect& w,
-                                                      std::uint32_t seed) {
+                                                      std::uint32_t seed, int left_out = -1) {
   testing::SyntheticSpec spec;
   spec.runs = 4;
   spec.seed = seed;
   spec.min_peak_rate[0] = testing::saturating_peak_rate(w.truth, Axis::slew);
-  const std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  std::vector<MeasuredRun> runs = testing::synthetic_runs(w.truth, spec);
+  if (left_out >= 0 && left_out < spec.runs) runs.erase(runs.begin() + left_out);
   const DiagnosisReport r = diagnose(nominal, runs);
   expect_recovered(w, r, runs, spec);
   return r;
@@ -154,6 +155,9 @@ TEST(MissingMechanism, ANominalWithoutSpeedLimitsGetsTheCranesBothWays) {
   w.truth = paper_servo_model();
   w.values = {{"v_max", {10.0, 0.3}}, {"v_min", {-10.0, 0.3}}};
   expect_recovered_from_saturating_slew(nominal, w, 1037);
+  // These three runs put the lower limit's kink 3 % of its range from the range's end, closer
+  // than the polish's initial step: the polish must not lose it.
+  expect_recovered_from_saturating_slew(nominal, w, 3037, 1);
 }
 
 TEST(ForwardSelection, RecoversACombinationOfTwoEffects) {
