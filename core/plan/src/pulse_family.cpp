@@ -22,6 +22,13 @@ constexpr double kMaxLuffExcursion_rad = 3.0 * kPi / 180.0;
 
 using Pulse = FullSpeedRun;
 
+// The runs shifted later by `by_s`: a pulse's ramps are centred on its edges, so a train whose
+// first ramp starts at t = 0 is delayed by half a ramp.
+std::vector<Pulse> delayed(std::vector<Pulse> runs, double by_s) {
+  for (Pulse& p : runs) p.start_s += by_s, p.end_s += by_s;
+  return runs;
+}
+
 // A trapezoidal pulse at `rate` with its ramps centred on start and end; narrower than a ramp it
 // becomes a triangle of the same area, 2 ramps wide.
 void append_pulse(const Pulse& p, double rate, double ramp_s, std::vector<double>* t,
@@ -108,25 +115,15 @@ std::optional<SlewLuffPulses> PulseFamily::plane_pulses(double slew_rad, double 
   return slew_luff_pulses(setup);
 }
 
-std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const {
-  if (const auto made = seeds_.find({fraction, kind}); made != seeds_.end()) {
-    if (!made->second.first.empty()) seeded_[fraction] = kind;
-    return made->second.first;
+const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
+    double fraction, bool planar_train) const {
+  if (const auto made = axis_seeds_.find({fraction, planar_train}); made != axis_seeds_.end()) {
+    return made->second;
   }
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
                         hoist.active ? fraction * hoist.speed_limit : 0.0};
-  // The pulses' runs are delayed by half a ramp: the first ramp starts at t = 0.
-  const auto delayed = [&](std::vector<Pulse> runs) {
-    for (Pulse& p : runs) p.start_s += ramp_s_, p.end_s += ramp_s_;
-    return runs;
-  };
-  struct AxisSeed {
-    std::optional<DrainSeed> drain;
-    double commanded{0.0};
-    std::vector<Pulse> runs;
-  };
-  std::array<AxisSeed, kAxisCount> seeds{};
+  std::array<AxisSeed, kAxisCount>& seeds = axis_seeds_[{fraction, planar_train}];
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
     const Axis a = static_cast<Axis>(i);
@@ -136,7 +133,7 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
       const double travel_s = std::abs(commanded) / (fraction * s.speed_limit);
       std::vector<Pulse> runs;
       const std::optional<std::vector<SlewPulse>> train =
-          a == Axis::slew && kind == SlewSeed::planar
+          a == Axis::slew && planar_train
               ? slew_pulse_train(commanded, fraction * s.speed_limit,
                                  0.5 * (r_.start.cable_m + r_.end.cable_m),
                                  r_.model.geometry.gravity_mps2)
@@ -149,7 +146,7 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
         runs = full_speed_runs(
             speed_limited_optimum(travel_s, cable, r_.model.geometry.gravity_mps2));
       }
-      return delayed(runs);
+      return delayed(runs, ramp_s_);
     };
     // Drain spikes: the pulses then command the distance the joint ends at.
     AxisSeed& seed = seeds[i];
@@ -162,6 +159,15 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
         seed.drain ? seed.drain->commanded : s.requested + dead_zone_shortfall(r_, a, s.requested);
     seed.runs = runs_for(seed.commanded);
   }
+  return seeds;
+}
+
+std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const {
+  if (const auto made = seeds_.find({fraction, kind}); made != seeds_.end()) {
+    if (!made->second.first.empty()) seeded_[fraction] = kind;
+    return made->second.first;
+  }
+  std::array<AxisSeed, kAxisCount> seeds = axis_seeds(fraction, kind == SlewSeed::planar);
   constexpr int kSlew = static_cast<int>(Axis::slew), kLuff = static_cast<int>(Axis::luff);
   bool excursion = false;
   if (kind == SlewSeed::plane) {
@@ -175,7 +181,7 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
     const auto runs_of = [&](const std::vector<SlewPulse>& pulses) {
       std::vector<Pulse> runs;
       for (const SlewPulse& p : pulses) runs.push_back({p.start_s, p.end_s});
-      return delayed(runs);
+      return delayed(runs, ramp_s_);
     };
     seeds[kSlew].runs = runs_of(plane->slew);
     seeds[kLuff].runs = runs_of(plane->luff);

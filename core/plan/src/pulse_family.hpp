@@ -12,6 +12,7 @@
 #include <map>
 
 #include "drain_spike.hpp"
+#include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/plan/slew_luff_pulses.hpp"
 #include "solve_family.hpp"
 
@@ -42,6 +43,17 @@ class PulseFamily final : public SolveFamily {
     bool drain{false};  // two more unknowns after the pulses: the drain spikes' areas / speed limit
     bool excursion{false};  // the luff's pulses raise the boom and lower it again
   };
+  // One axis' seed from the straight line's optimum or the planar train: its drain spikes, the
+  // distance its pulses command and their runs.
+  struct AxisSeed {
+    std::optional<DrainSeed> drain;
+    double commanded{0.0};
+    std::vector<FullSpeedRun> runs;
+  };
+  // The moving axes' seeds, the slew's from its planar train or the straight line; made once per
+  // coast speed: the plane's seed starts from the straight line's (the commanded distances and
+  // drain spikes, whose sizing takes servo integrations), and replaces the runs.
+  const std::array<AxisSeed, kAxisCount>& axis_seeds(double fraction, bool planar_train) const;
   std::vector<double> seed_from(double fraction, SlewSeed kind) const;
   // The slew's and the luff's pulses in the plane for their commanded distances, from t = 0;
   // empty where none is found.
@@ -70,6 +82,7 @@ class PulseFamily final : public SolveFamily {
   mutable std::map<std::pair<double, SlewSeed>,
                    std::pair<std::vector<double>, std::vector<AxisLayout>>>
       seeds_;
+  mutable std::map<std::pair<double, bool>, std::array<AxisSeed, kAxisCount>> axis_seeds_;
   // The kind seeded last at each coast speed: plan_at() decodes x in its layout.
   mutable std::map<double, SlewSeed> seeded_;
   const std::vector<AxisLayout>& layout_at(double fraction) const;
