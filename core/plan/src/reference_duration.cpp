@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "swingfree/sim/payload.hpp"
 #include "two_row_lp.hpp"
@@ -68,13 +70,17 @@ std::vector<Mat2> transitions(const CableRamp& cable, double gravity, double h, 
   return out;
 }
 
-// The travel-maximizing rate history of duration `duration_s` that leaves the pendulum at rest:
-// the LP of solve_two_row_lp. A rate step du at t_k changes theta' by -du / L(t_k), so the final
+// The program whose optimum is the travel-maximizing rate history of duration `duration_s` that
+// leaves the pendulum at rest, in the form of solve_two_row_lp. A rate step du at t_k changes theta' by -du / L(t_k), so the final
 // state is sum_k (u_k - u_(k-1)) b_k with b_k = Phi(tf, t_k) (0, -1/L(t_k)); per interval that is
 // u_k (b_k - b_(k+1)). The theta' row is divided by the final angular frequency to weigh both
 // rows alike.
-detail::TwoRowLpSolution longest_travel(double duration_s, const CableRamp& cable, double gravity,
-                                        int n) {
+struct TravelProgram {
+  std::vector<double> c;
+  std::vector<std::array<double, 2>> a;
+};
+
+TravelProgram travel_program(double duration_s, const CableRamp& cable, double gravity, int n) {
   const double h = duration_s / n;
   const std::vector<Mat2> phi = transitions(cable, gravity, h, n);
   const Mat2& total = phi.back();
@@ -93,7 +99,7 @@ detail::TwoRowLpSolution longest_travel(double duration_s, const CableRamp& cabl
   for (std::size_t k = 0; k < a.size(); ++k) {
     a[k] = {b[k][0] - b[k + 1][0], b[k][1] - b[k + 1][1]};
   }
-  return detail::solve_two_row_lp(c, a);
+  return {std::move(c), std::move(a)};
 }
 
 }  // namespace
@@ -103,35 +109,59 @@ SpeedLimitedOptimum speed_limited_optimum(double travel_s, const CableRamp& cabl
                                           double resolution_s) {
   SpeedLimitedOptimum out;
   if (!(travel_s > 0.0)) return out;
-  const double longest = std::max(cable.start_m, cable.end_m);
-  const double period = 2.0 * kPi * std::sqrt(longest / gravity_mps2);
+  const double longest_m = std::max(cable.start_m, cable.end_m);
+  const double period = 2.0 * kPi * std::sqrt(longest_m / gravity_mps2);
   // Travel is reached within kTravelTolerance: the transitions come from Runge-Kutta steps, so a
   // full-speed move of whole periods is not exactly at rest (1e-9 of the travel) and without a
   // tolerance would need a few ms more.
-  const auto reaches = [&](double duration_s) {
-    return longest_travel(duration_s, cable, gravity_mps2, intervals).value >=
-           travel_s * (1.0 - kTravelTolerance);
+  const double needed_s = travel_s * (1.0 - kTravelTolerance);
+  // The shortest duration whose longest travel reaches the travel asked for, to within
+  // `resolution_s`: a root bracket on the longest travel, which grows with the duration (a plan
+  // padded with rest stays at rest).
+  struct Trial {
+    double duration_s;
+    double travel_s;  // the longest travel in that duration
   };
-  // The travel time itself is enough when the full-speed move ends at rest (a whole number of
-  // periods on a fixed cable); otherwise bisect above it.
-  double lo = travel_s, hi = travel_s + 0.5 * period;  // a fixed cable needs at most T/3 more
-  if (reaches(lo)) {
-    hi = lo;
-  } else {
-    while (!reaches(hi)) lo = hi, hi += 0.5 * period;
-    while (hi - lo > resolution_s) {
-      const double mid = 0.5 * (lo + hi);
-      (reaches(mid) ? hi : lo) = mid;
+  const auto solve = [&](double duration_s) {
+    const TravelProgram p = travel_program(duration_s, cable, gravity_mps2, intervals);
+    return Trial{duration_s, detail::two_row_lp_value(p.c, p.a)};
+  };
+  Trial lo = solve(travel_s), hi = lo;  // lo never reaches, hi always does
+  if (lo.travel_s < needed_s) {
+    // The travel time itself is enough when the full-speed move ends at rest (a whole number of
+    // periods on a fixed cable); otherwise the answer lies above it, at most T/3 on a fixed cable.
+    hi = solve(travel_s + 0.5 * period);
+    while (hi.travel_s < needed_s) lo = hi, hi = solve(hi.duration_s + 0.5 * period);
+    // Regula falsi, Illinois variant: an end kept twice in a row has its weight halved, so both
+    // ends close in on the answer.
+    double lo_gap = lo.travel_s - needed_s, hi_gap = hi.travel_s - needed_s;
+    int kept = 0;  // +1: the low end was kept last, -1: the high end
+    while (hi.duration_s - lo.duration_s > resolution_s) {
+      const double margin_s = 0.25 * resolution_s;
+      const double guess_s = std::clamp(
+          (lo.duration_s * hi_gap - hi.duration_s * lo_gap) / (hi_gap - lo_gap),
+          lo.duration_s + margin_s, hi.duration_s - margin_s);
+      Trial t = solve(guess_s);
+      const double gap = t.travel_s - needed_s;
+      if (gap >= 0.0) {
+        hi = t, hi_gap = gap;
+        if (kept == 1) lo_gap *= 0.5;
+        kept = 1;
+      } else {
+        lo = t, lo_gap = gap;
+        if (kept == -1) hi_gap *= 0.5;
+        kept = -1;
+      }
     }
   }
-  const detail::TwoRowLpSolution best = longest_travel(hi, cable, gravity_mps2, intervals);
-  out.duration_s = hi;
-  out.interval_s = hi / intervals;
-  out.rate_fraction = best.u;
+  const TravelProgram longest = travel_program(hi.duration_s, cable, gravity_mps2, intervals);
+  out.duration_s = hi.duration_s;
+  out.interval_s = hi.duration_s / intervals;
+  out.rate_fraction = detail::solve_two_row_lp(longest.c, longest.a).u;
   // Scaled down to the travel asked for where it travels further: the rows are homogeneous, so
   // the swing stays zero.
   double travelled_s = 0.0;
-  for (double u : best.u) travelled_s += u * out.interval_s;
+  for (double u : out.rate_fraction) travelled_s += u * out.interval_s;
   if (travelled_s > travel_s) {
     for (double& u : out.rate_fraction) u *= travel_s / travelled_s;
   }

@@ -21,4 +21,7 @@ struct TwoRowLpSolution {
 TwoRowLpSolution solve_two_row_lp(const std::vector<double>& c,
                                   const std::vector<std::array<double, 2>>& a);
 
+// The optimal objective alone, without recovering a point (the same dual minimum).
+double two_row_lp_value(const std::vector<double>& c, const std::vector<std::array<double, 2>>& a);
+
 }  // namespace swingfree::detail

@@ -252,7 +252,9 @@ TEST(SlewLuffPulses, ALuffAloneOverAWideAngleNeedsItsOwnGeometry) {
     std::printf("luff %+.0f deg from 45: joint-space optimum %.2f %% of the peak, in the plane "
                 "%.1e %%\n", luff_deg, straight_pct,
                 100.0 * planned.residual_rad / planned.peak_rad);
-    EXPECT_NEAR(straight.luff_travel_rad, setup.luff_travel_rad, 1e-9);
+    // The optimum travels within 1e-6 of the travel asked for (reference_duration.hpp).
+    EXPECT_NEAR(straight.luff_travel_rad, setup.luff_travel_rad,
+                1e-6 * std::abs(setup.luff_travel_rad));
     EXPECT_GT(straight_pct, 1.0) << luff_deg;
     EXPECT_LT(planned.residual_rad, 1e-6 * planned.peak_rad) << luff_deg;
   }

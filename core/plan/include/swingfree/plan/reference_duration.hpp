@@ -31,9 +31,10 @@ struct SpeedLimitedOptimum {
 // The speed-limited optimum of one axis: the shortest duration for which a rate history between 0
 // and the speed limit travels `travel_s` (distance / speed limit, s) with no residual swing of the
 // linear pendulum on `cable`. A linear program per duration (maximize the travel subject to zero
-// final swing angle and rate), solved through its two-variable dual, and a bisection on the
-// duration to within `resolution_s`. Rates are piecewise constant on `intervals` equal steps,
-// so the result is at most about one step above the continuous optimum.
+// final swing angle and rate), solved through its two-variable dual, and a root bracket on the
+// duration to within `resolution_s`; the rate history travels `travel_s` to within 1e-6 of it.
+// Rates are piecewise constant on `intervals` equal steps, so the result is at most about one
+// step above the continuous optimum.
 SpeedLimitedOptimum speed_limited_optimum(double travel_s, const CableRamp& cable,
                                           double gravity_mps2, int intervals = 600,
                                           double resolution_s = 1e-3);
