@@ -11,6 +11,7 @@ swingfree_core_room(sim
     src/payload.cpp
     src/simulator.cpp
     src/simulation_stepper.cpp
+    src/forkable_run.cpp
     src/sensor_stage.cpp
     src/payload_replay.cpp
     src/nlopt_local.cpp

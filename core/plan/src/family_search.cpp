@@ -12,10 +12,10 @@
 #include "swingfree/plan/metrics.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/plan_evaluation.hpp"
+#include "swingfree/sim/forkable_run.hpp"
 #include "swingfree/sim/payload.hpp"
 
 namespace swingfree::detail {
-
 namespace {
 
 // Coast speeds tried, as fractions of the speed limit (or of a short move's own speed), fastest
@@ -95,6 +95,11 @@ class FlightSink final : public SampleSink {
     flight_.metrics = metrics_.result();
     return flight_;
   }
+  // A copy goes on with another plan on the same cable (MetricsSink::continue_under).
+  void continue_under(const JointCommands& commands, const MetricsSpec& spec) {
+    metrics_.continue_under(commands, spec);
+    spec_ = spec;
+  }
 
  private:
   // The first point just after tf: the servos' creep right after the command's end leaves its
@@ -110,6 +115,21 @@ class FlightSink final : public SampleSink {
   double prev_t_{0.0}, prev_e1_{0.0}, prev_e2_{0.0};
   bool have_hold_{false};
   Flight flight_{};
+};
+
+// A flight with copies of its run and sink every kCheckpointSamples samples, up to its tf: a
+// finite-difference trial continues the copy taken at or before its first change (ForkableRun).
+constexpr std::size_t kCheckpointSamples = 20;
+
+struct FlightCheckpoint {
+  ForkableRun run;
+  FlightSink sink;  // refers to commands of a finished flight: continue_under() before use
+};
+
+struct FlightRecord {
+  JointCommands commands;
+  double command_end_s{0.0};
+  std::vector<FlightCheckpoint> checkpoints;  // at samples 0, kCheckpointSamples, ...
 };
 
 class FamilySolve {
@@ -178,7 +198,10 @@ class FamilySolve {
  private:
   static constexpr double kInfeasible = 1e9;
 
-  Flight fly(const ManeuverPlan& plan, double cable_m) const {
+  // Flies a plan on one design cable; records its checkpoints into `record`, or continues from
+  // those of `base` where the plan first differs from base's.
+  Flight fly(const ManeuverPlan& plan, double cable_m, const FlightRecord* base,
+             FlightRecord* record) const {
     StartConfiguration start = r_.start, end = r_.end;
     start.cable_m = cable_m;
     end.cable_m = r_.end.cable_m + (cable_m - r_.start.cable_m);
@@ -188,13 +211,48 @@ class FamilySolve {
     spec.hold_from_s = spec.command_end_s + pendulum_period_s(r_.model.geometry,
                                                               std::max(start.cable_m, end.cable_m));
     const JointCommands commands = plan.commands();
-    FlightSink sink(r_.model, commands, start, spec,
-                    pendulum_period_s(r_.model.geometry, end.cable_m));
+    const double end_period_s = pendulum_period_s(r_.model.geometry, end.cable_m);
     SimulationOptions options;
     options.sample_hz = r_.sample_hz;
     options.duration_s = spec.window_end_s + 1.0 / r_.sample_hz;
-    simulate(r_.model, commands, start, options, sink);
-    return sink.result();
+    if (!ForkableRun::supports(r_.model) || (base == nullptr && record == nullptr)) {
+      FlightSink sink(r_.model, commands, start, spec, end_period_s);
+      simulate(r_.model, commands, start, options, sink);
+      return sink.result();
+    }
+    // simulate()'s samples, in chunks.
+    const std::size_t last =
+        static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9));
+    std::optional<ForkableRun> run;
+    std::optional<FlightSink> sink;
+    if (base != nullptr && !base->checkpoints.empty()) {
+      const double fork_s = std::min({first_difference_s(base->commands, commands),
+                                      base->command_end_s, spec.command_end_s});
+      const std::size_t k = static_cast<std::size_t>(std::floor(fork_s * options.sample_hz));
+      const FlightCheckpoint& c =
+          base->checkpoints[std::min(k / kCheckpointSamples, base->checkpoints.size() - 1)];
+      run.emplace(c.run);
+      sink.emplace(c.sink);
+      sink->continue_under(commands, spec);
+    } else {
+      run.emplace(r_.model, start, options.sample_hz, options.max_step_s);
+      sink.emplace(r_.model, commands, start, spec, end_period_s);
+    }
+    if (record != nullptr) {
+      record->commands = commands;
+      record->command_end_s = spec.command_end_s;
+      record->checkpoints.clear();
+    }
+    for (std::size_t k = run->sample_index(); k < last;) {
+      std::size_t next = last;
+      if (record != nullptr && static_cast<double>(k) / options.sample_hz <= spec.command_end_s) {
+        record->checkpoints.push_back({*run, *sink});
+        next = std::min(last, k + kCheckpointSamples);
+      }
+      if (run->run_to(commands, next, next == last, *sink) != SimulationStatus::completed) break;
+      k = next;
+    }
+    return sink->result();
   }
 
   // The family's other starts at this coast speed, each solved beside the first one's solve
@@ -238,10 +296,13 @@ class FamilySolve {
   // Residuals in tolerance units over the design cable lengths (the swing samples after tf over
   // the allowed residual amplitude, the joints' mid-hold error over their tolerance, and the
   // pull towards the fastest coast) and the worst constraint ratio of the real metrics. False
-  // when the evaluation was refused.
+  // when the evaluation was refused. Records the flights' checkpoints (one per design cable)
+  // into `record`, or continues those of `base` (fly()).
   bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
-                double* worst_ratio) {
+                double* worst_ratio, std::vector<FlightRecord>* record = nullptr,
+                const std::vector<FlightRecord>* base = nullptr) {
     const ManeuverPlan plan = family_.plan_at(x, fraction);
+    if (record != nullptr) record->resize(cables_.size());
     const int per_cable = 2 * kSwingSamples + 2 * kAxisCount;
     const std::vector<double> pulls = family_.pulls(x);
     const int tail = 1 + static_cast<int>(pulls.size());
@@ -261,7 +322,8 @@ class FamilySolve {
     *worst_ratio = 0.0;
     for (std::size_t c = 0; c < cables_.size(); ++c) {
       if (!count_()) return false;
-      const Flight f = fly(plan, cables_[c]);
+      const Flight f = fly(plan, cables_[c], base != nullptr ? &(*base)[c] : nullptr,
+                           record != nullptr ? &(*record)[c] : nullptr);
       if (!f.metrics.completed) {
         residuals->setConstant(kInfeasible);
         *worst_ratio = kInfeasible;
@@ -320,9 +382,10 @@ class FamilySolve {
     return std::isfinite(q) ? q : kInfeasible;
   }
 
-  // Forward-difference Jacobian in scaled unknowns.
+  // Forward-difference Jacobian in scaled unknowns; each trial continues x's flights (`flown`)
+  // from just before its first change.
   bool jacobian(const std::vector<double>& x, double fraction, const Eigen::VectorXd& r0,
-                Eigen::MatrixXd* J) {
+                const std::vector<FlightRecord>& flown, Eigen::MatrixXd* J) {
     J->resize(r0.size(), static_cast<int>(x.size()));
     for (std::size_t j = 0; j < x.size(); ++j) {
       // An unknown at its upper bound: differences look down from it.
@@ -332,7 +395,7 @@ class FamilySolve {
       xj[j] += h;
       Eigen::VectorXd rj;
       double ignored = 0.0;
-      if (!evaluate(xj, fraction, &rj, &ignored)) return false;
+      if (!evaluate(xj, fraction, &rj, &ignored, nullptr, &flown)) return false;
       J->col(static_cast<int>(j)) = (rj - r0) / (h / family_.unknown_scale(j));
     }
     return true;
@@ -391,7 +454,8 @@ class FamilySolve {
                Eigen::MatrixXd* jacobian_io) {
     Eigen::VectorXd r;
     double ratio = 0.0;
-    if (!evaluate(x, fraction, &r, &ratio)) return false;
+    std::vector<FlightRecord> flown;  // x's flights
+    if (!evaluate(x, fraction, &r, &ratio, &flown)) return false;
     *best_ratio = ratio;
     Eigen::MatrixXd& J = *jacobian_io;
     bool fresh = false;
@@ -405,7 +469,7 @@ class FamilySolve {
     const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;
     for (int it = 0; it < iterations && !done(); ++it) {
       if (!fresh && J.size() == 0) {
-        if (!jacobian(x, fraction, r, &J)) return false;
+        if (!jacobian(x, fraction, r, flown, &J)) return false;
         fresh = true;
       }
       Eigen::MatrixXd normal = J.transpose() * J;
@@ -418,12 +482,14 @@ class FamilySolve {
       }
       Eigen::VectorXd rt;
       double trial_ratio = 0.0;
-      if (!evaluate(trial, fraction, &rt, &trial_ratio)) return false;
+      std::vector<FlightRecord> trial_flown;
+      if (!evaluate(trial, fraction, &rt, &trial_ratio, &trial_flown)) return false;
       if (rt.squaredNorm() < r.squaredNorm()) {
         // Broyden's rank-one update keeps the Jacobian consistent with the step just taken.
         J += (rt - r - J * step) * step.transpose() / step.squaredNorm();
         x = trial;
         r = rt;
+        flown = std::move(trial_flown);
         *best_ratio = trial_ratio;
         damping = std::max(damping * 0.3, 1e-7);
         fresh = false;

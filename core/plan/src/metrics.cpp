@@ -49,7 +49,7 @@ bool ManeuverMetrics::any_saturated() const {
 MetricsSink::MetricsSink(const CraneModel& model, const JointCommands& commands,
                          const StartConfiguration& start, const MetricsSpec& spec)
     : model_(model),
-      commands_(commands),
+      commands_(&commands),
       start_joint_{start.slew_rad, start.luff_rad, start.cable_m},
       spec_(spec) {
   const bool servo = model.actuators.model == ActuatorModel::servo;
@@ -69,11 +69,16 @@ MetricsSink::MetricsSink(const CraneModel& model, const JointCommands& commands,
   settle_candidate_s_ = kNaN;
 }
 
+void MetricsSink::continue_under(const JointCommands& commands, const MetricsSpec& spec) {
+  commands_ = &commands;
+  spec_ = spec;
+}
+
 bool MetricsSink::amplifier_saturated(int a, const Sample& s) const {
   // Amplifier input of seed eqs 4-7, rebuilt from the sample (the same algebra as the servo).
   const AxisWatch& w = watch_[a];
   const double motor_angle = (s.joint[a] - start_joint_[a]) / w.joint_per_motor;
-  const double cmd_angle = commands_.axis[a].integral_to(s.t_s) / w.joint_per_motor;
+  const double cmd_angle = commands_->axis[a].integral_to(s.t_s) / w.joint_per_motor;
   const double error = w.rest_error_rad + cmd_angle - motor_angle;
   const double v_in = (w.params.kp_V_s_per_rad + w.params.kf_V_s_per_rad) * s.cmd_rate[a] /
                           w.joint_per_motor -

@@ -14,6 +14,8 @@ namespace swingfree::detail {
 class ResumableRun {
  public:
   virtual ~ResumableRun() = default;
+  // A copy at the reached sample, to go on independently.
+  virtual std::unique_ptr<ResumableRun> clone() const = 0;
   // The sample the run has reached (0 at the start).
   virtual std::size_t sample_index() const = 0;
   // The sample at the reached time under `commands` (which must cover that time).

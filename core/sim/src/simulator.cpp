@@ -302,6 +302,10 @@ class Integration final : public detail::ResumableRun {
     }
   }
 
+  std::unique_ptr<detail::ResumableRun> clone() const override {
+    return std::make_unique<Integration>(*this);
+  }
+
   std::size_t sample_index() const override { return k_; }
 
   Sample current(const JointCommands& commands) const override {

@@ -1,5 +1,6 @@
 // Metrics against closed forms: Γ of a freely swinging pendulum, the servo's dead-zone stop,
-// saturation at the saturated speed, and settling of a swing-free move.
+// saturation at the saturated speed, settling of a swing-free move, and a sink that goes on
+// with another plan.
 #include "swingfree/plan/metrics.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cmath>
 
 #include "swingfree/sim/bang_coast_bang.hpp"
+#include "swingfree/sim/forkable_run.hpp"
 #include "swingfree/sim/payload.hpp"
 #include "swingfree/sim/servo.hpp"
 #include "swingfree/sim/units.hpp"
@@ -159,6 +161,48 @@ TEST(Metrics, StopRuleEndsTheRunOnceItDecidesWithLowerBoundsSoFar) {
   EXPECT_EQ(cut.peak_swing_tangential_rad, full.peak_swing_tangential_rad);
   EXPECT_LE(cut.residual_amplitude_tangential_rad, full.residual_amplitude_tangential_rad);
   EXPECT_LE(cut.held_joint_error[0], full.held_joint_error[0]);
+}
+
+TEST(Metrics, ASinkCopiedBeforeTheFirstChangeGoesOnAsTheChangedPlansOwnSink) {
+  // Two slews at 10 deg/s that agree up to 3 s: the second coasts 0.5 s longer. A copy of the
+  // first plan's run and sink at 1.5 s, continued under the second plan, must give the metrics
+  // of the second plan flown from the start, to the bit, although its tf and window differ.
+  const CraneModel model = paper_servo_model();
+  const StartConfiguration start = at(0, 45, 1.0);
+  const double rate = deg_to_rad(10.0);
+  JointCommands a, b;
+  a.of(Axis::slew) = RateProfile({0.0, 1.0, 3.0, 4.0}, {0.0, rate, rate, 0.0});
+  b.of(Axis::slew) = RateProfile({0.0, 1.0, 3.5, 4.5}, {0.0, rate, rate, 0.0});
+  ASSERT_DOUBLE_EQ(first_difference_s(a, b), 3.0);
+  const auto spec_of = [&](double tf_s, double slew_deg) {
+    return make_metrics_spec(model, tf_s, at(slew_deg, 45, 1.0), 1.0, deg_to_rad(0.1), 0.002);
+  };
+  const MetricsSpec spec_a = spec_of(4.0, 30.0), spec_b = spec_of(4.5, 35.0);
+  ASSERT_NE(spec_a.window_end_s, spec_b.window_end_s);
+  const double hz = 100.0;
+  ForkableRun run(model, start, hz);
+  MetricsSink sink(model, a, start, spec_a);
+  ASSERT_EQ(run.run_to(a, 150, false, sink), SimulationStatus::completed);
+  ForkableRun forked_run(run);
+  MetricsSink forked(sink);
+  forked.continue_under(b, spec_b);
+  const auto last = static_cast<std::size_t>(std::floor((spec_b.window_end_s + 1.0 / hz) * hz +
+                                                        1e-9));
+  forked_run.run_to(b, last, true, forked);
+  const ManeuverMetrics m = forked.result();
+  const ManeuverMetrics fresh = evaluate_maneuver(model, b, start, spec_b, hz);
+  ASSERT_TRUE(m.completed);
+  EXPECT_EQ(m.residual_cost_rad_s, fresh.residual_cost_rad_s);
+  EXPECT_EQ(m.peak_swing_tangential_rad, fresh.peak_swing_tangential_rad);
+  EXPECT_EQ(m.residual_of_peak_pct, fresh.residual_of_peak_pct);
+  EXPECT_EQ(m.final_joint_error, fresh.final_joint_error);
+  EXPECT_EQ(m.held_joint_error, fresh.held_joint_error);
+  EXPECT_EQ(m.saturated, fresh.saturated);
+  EXPECT_TRUE(m.settle_time_s == fresh.settle_time_s ||
+              (std::isnan(m.settle_time_s) && std::isnan(fresh.settle_time_s)));
+  // The first plan's own metrics differ: the comparison is not between equal plans.
+  EXPECT_NE(evaluate_maneuver(model, a, start, spec_a, hz).residual_cost_rad_s,
+            fresh.residual_cost_rad_s);
 }
 
 }  // namespace

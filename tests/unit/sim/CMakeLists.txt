@@ -12,6 +12,7 @@ add_executable(sim_tests
   payload_sensor_effects_test.cpp
   state_layout_test.cpp
   simulation_stepper_test.cpp
+  forkable_run_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE swingfree::sim Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

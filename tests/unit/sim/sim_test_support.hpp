@@ -1,6 +1,9 @@
 // Helpers shared by the simulation tests: analytic joint motion of bang-coast-bang profiles,
-// the seed paper's test maneuver, zero-crossing periods and the complete elliptic integral.
+// the seed paper's test maneuver, zero-crossing periods, the complete elliptic integral, and a
+// sample collector with a bitwise comparison of samples.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -101,6 +104,28 @@ inline double max_abs_difference(const std::vector<Sample>& a, const std::vector
     worst = std::max(worst, std::abs(signal(a[k]) - signal(b[k])));
   }
   return worst;
+}
+
+// Keeps every sample a run delivers.
+class CollectSamples final : public SampleSink {
+ public:
+  bool on_sample(const Sample& s) override {
+    samples.push_back(s);
+    return true;
+  }
+  std::vector<Sample> samples;
+};
+
+// Two runs that must agree to the bit: commands, joints and swing of one sample each.
+inline void expect_same_bits(const Sample& a, const Sample& b) {
+  EXPECT_EQ(a.t_s, b.t_s);
+  for (int i = 0; i < kAxisCount; ++i) {
+    EXPECT_EQ(a.cmd_rate[i], b.cmd_rate[i]) << "axis " << i << " t " << a.t_s;
+    EXPECT_EQ(a.joint[i], b.joint[i]) << "axis " << i << " t " << a.t_s;
+    EXPECT_EQ(a.joint_rate[i], b.joint_rate[i]) << "axis " << i << " t " << a.t_s;
+  }
+  EXPECT_EQ(a.swing_tangential_rad, b.swing_tangential_rad) << "t " << a.t_s;
+  EXPECT_EQ(a.swing_radial_rad, b.swing_radial_rad) << "t " << a.t_s;
 }
 
 }  // namespace swingfree::test

@@ -28,14 +28,8 @@ std::vector<Chunk> driving() {
           {100, {1 * d, 2 * d, 0}},  {20, {0, 0, 0}}};
 }
 
-class Collect final : public SampleSink {
- public:
-  bool on_sample(const Sample& s) override {
-    samples.push_back(s);
-    return true;
-  }
-  std::vector<Sample> samples;
-};
+using test::CollectSamples;
+using test::expect_same_bits;
 
 // The same history as knots, two per chunk (what a command CSV with a row at each end says).
 JointCommands as_commands(const std::vector<Chunk>& chunks, double sample_hz) {
@@ -55,21 +49,10 @@ JointCommands as_commands(const std::vector<Chunk>& chunks, double sample_hz) {
   return out;
 }
 
-void expect_same_bits(const Sample& a, const Sample& b) {
-  EXPECT_EQ(a.t_s, b.t_s);
-  for (int i = 0; i < kAxisCount; ++i) {
-    EXPECT_EQ(a.cmd_rate[i], b.cmd_rate[i]) << "axis " << i << " t " << a.t_s;
-    EXPECT_EQ(a.joint[i], b.joint[i]) << "axis " << i << " t " << a.t_s;
-    EXPECT_EQ(a.joint_rate[i], b.joint_rate[i]) << "axis " << i << " t " << a.t_s;
-  }
-  EXPECT_EQ(a.swing_tangential_rad, b.swing_tangential_rad) << "t " << a.t_s;
-  EXPECT_EQ(a.swing_radial_rad, b.swing_radial_rad) << "t " << a.t_s;
-}
-
 void expect_chunks_equal_one_shot(const CraneModel& model, double sample_hz) {
   const std::vector<Chunk> chunks = driving();
   SimulationStepper stepper(model, test::paper_start(), sample_hz);
-  Collect chunked;
+  CollectSamples chunked;
   for (const Chunk& c : chunks) {
     ASSERT_EQ(stepper.advance(c.rate, c.n_samples, chunked), SimulationStatus::completed);
   }
@@ -116,7 +99,7 @@ TEST(SimulationStepper, DriveChainEffectsAndDelaysInChunksAreTheOneShotRun) {
 
 TEST(SimulationStepper, TheCraneMovesFromWhereItWas) {
   SimulationStepper stepper(paper_ideal_model(), test::paper_start(), 100.0);
-  Collect sink;
+  CollectSamples sink;
   const double rate = deg_to_rad(5.0);
   stepper.advance({rate, 0.0, 0.0}, 100, sink);  // 1 s at 5 deg/s
   stepper.advance({0.0, 0.0, 0.0}, 50, sink);

@@ -81,6 +81,10 @@ class MetricsSink final : public SampleSink {
   MetricsSink(const CraneModel& model, const JointCommands& commands,
               const StartConfiguration& start, const MetricsSpec& spec);
   bool on_sample(const Sample& sample) override;
+  // A copy of a sink goes on with another plan's samples: one whose commands agree with this
+  // sink's up to the samples seen, all of them before both plans' tf (where the spec begins to
+  // matter). `commands` must outlive the sink.
+  void continue_under(const JointCommands& commands, const MetricsSpec& spec);
   // The metrics so far; complete once a sample at or after the window end arrived.
   ManeuverMetrics result() const;
 
@@ -97,7 +101,7 @@ class MetricsSink final : public SampleSink {
   void swing_from_rest(const Sample& s, double* e1, double* e2) const;
 
   const CraneModel& model_;
-  const JointCommands& commands_;
+  const JointCommands* commands_;
   std::array<double, kAxisCount> start_joint_{};  // joints at t = 0: rad, rad, m
   MetricsSpec spec_;
   std::array<AxisWatch, kAxisCount> watch_{};
