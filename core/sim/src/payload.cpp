@@ -15,13 +15,46 @@ inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 // omega x v for omega = (0, 0, w).
 inline Vec3 cross_z(double w, Vec3 v) { return {-w * v.y, w * v.x, 0.0}; }
+
+struct SinCos {
+  double sin, cos;
+};
+
+// sin and cos of |x| <= pi/4 together by their Taylor series to x^17 and x^16 (the remainder
+// is below 1e-17), within an ulp or so of the library's. glibc's sincos was a third of a
+// min_time search's time; this takes two thirds of that.
+inline SinCos small_sin_cos(double x) {
+  const double z = x * x;
+  const double s =
+      1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 +
+      z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
+      z * (1.0 / 355687428096000.0))))))));
+  const double c =
+      1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0 +
+      z * (-1.0 / 3628800.0 + z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 +
+      z * (1.0 / 20922789888000.0))))))));
+  return {x * s, c};
+}
+
+// Swing angles stay well inside pi/4; the luff, up to pi/2, is reflected about pi/4 (pi/2 in
+// two parts, so that pi/2 - x keeps its digits). Other angles take the library's.
+inline SinCos sin_cos(double x) {
+  constexpr double kQuarterPi = 0.78539816339744831;
+  constexpr double kHalfPiHigh = 1.5707963267948966, kHalfPiLow = 6.123233995736766e-17;
+  if (std::abs(x) <= kQuarterPi) return small_sin_cos(x);
+  if (x > kQuarterPi && x <= 2.0 * kQuarterPi) {
+    const SinCos r = small_sin_cos((kHalfPiHigh - x) + kHalfPiLow);
+    return {r.cos, r.sin};
+  }
+  return {std::sin(x), std::cos(x)};
+}
 }  // namespace
 
 SwingAcceleration swing_acceleration(const CraneGeometry& geometry, const Effects& effects,
                                      const JointKinematics& q, const SwingState& s) {
-  const double c1 = std::cos(s.tangential_rad), s1 = std::sin(s.tangential_rad);
-  const double c2 = std::cos(s.radial_rad), s2 = std::sin(s.radial_rad);
-  const double cb = std::cos(q.luff_rad), sb = std::sin(q.luff_rad);
+  const auto [s1, c1] = sin_cos(s.tangential_rad);
+  const auto [s2, c2] = sin_cos(s.radial_rad);
+  const auto [sb, cb] = sin_cos(q.luff_rad);
   const double w_slew = q.slew_rate, dw_slew = q.slew_acc;
   const double L = q.cable_m, dL = q.cable_rate;
   const double d1 = s.tangential_rate, d2 = s.radial_rate;
