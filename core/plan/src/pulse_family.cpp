@@ -127,6 +127,14 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
     const Axis a = static_cast<Axis>(i);
+    // Only the slew's seed depends on the planar train.
+    if (planar_train && a != Axis::slew) {
+      if (const auto straight = axis_seeds_.find({fraction, false});
+          straight != axis_seeds_.end()) {
+        seeds[i] = straight->second[i];
+        continue;
+      }
+    }
     const double rate = std::copysign(fraction * s.speed_limit, s.requested);
     // The pulses' runs for a commanded distance.
     const auto runs_for = [&](double commanded) {
