@@ -11,6 +11,11 @@ target_link_libraries(bench PRIVATE swingfree::sim swingfree::plan swingfree::di
 # `workspace_sweep`: min_time over a seeded sample of the workspace (scripts/sweep.sh).
 add_executable(workspace_sweep workspace_sweep.cpp)
 target_link_libraries(workspace_sweep PRIVATE swingfree::plan)
+# With the tests, the sweep can fly its plans on their independent engine (SWEEP_ENGINE=1).
+if(TARGET independent_crane_plans)
+  target_link_libraries(workspace_sweep PRIVATE independent_crane_plans)
+  target_compile_definitions(workspace_sweep PRIVATE SWINGFREE_SWEEP_ENGINE)
+endif()
 
 # `session_load`: live sessions driven at a fixed tick rate against a running server
 # (scripts/bench_sessions.sh).

@@ -4,7 +4,9 @@
 // tolerances, the shares that do within Y (duration_yardstick_s) and within
 // Y2 = max(D + 0.4 T, D/2 + 0.6 T), duration over the reference (reference_duration_s) and over
 // the yardstick Y (duration_yardstick_s) at p50 / p95 / max, CPU time per maneuver and
-// evaluations. The tables in docs/optimizer.md come from `scripts/sweep.sh`.
+// evaluations. The tables in docs/optimizer.md come from `scripts/sweep.sh`. Built beside the
+// tests, SWEEP_ENGINE=1 also flies every feasible plan on the independent engine of the tests
+// (tests/independent_crane) and prints how many meet the same tolerances there.
 //
 //   workspace_sweep [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis; one line
 //                                             per maneuver on stderr; SWEEP_ONLY=KIND, e.g.
@@ -20,8 +22,13 @@
 #include <vector>
 
 #include "swingfree/plan/optimizer.hpp"
+#include "swingfree/plan/plan_evaluation.hpp"
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/sim/units.hpp"
+
+#ifdef SWINGFREE_SWEEP_ENGINE
+#include "independent_crane/flown_metrics.hpp"
+#endif
 
 namespace {
 
@@ -86,6 +93,27 @@ ManeuverRequest draw(Kind kind, Saturation saturation, std::mt19937& rng) {
   return r;
 }
 
+// A feasible plan flown on the independent engine: its residual there and its worst held joint,
+// and whether it meets the request's tolerances there too.
+struct EngineFlight {
+  bool meets{false};
+  double residual_of_peak_pct{0.0};
+  double held_slew_deg{0.0}, held_luff_deg{0.0};
+};
+
+std::optional<EngineFlight> fly_on_engine([[maybe_unused]] const ManeuverRequest& r,
+                                          [[maybe_unused]] const ManeuverPlan& plan) {
+#ifdef SWINGFREE_SWEEP_ENGINE
+  const ManeuverMetrics m =
+      independent_crane::metrics_on_engine(independent_crane::Crane{r.model}, r, plan);
+  return EngineFlight{m.completed && tolerance_violations(r, m, r.start.cable_m).empty(),
+                      m.residual_of_peak_pct, rad_to_deg(m.held_joint_error[0]),
+                      rad_to_deg(m.held_joint_error[1])};
+#else
+  return std::nullopt;
+#endif
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -139,6 +167,10 @@ int main(int argc, char** argv) {
   // SWEEP_ONLY=NAME optimizes only the maneuvers of the kind NAME (the others are drawn and
   // skipped, so each maneuver is the one the whole sweep has).
   const char* only = std::getenv("SWEEP_ONLY");
+  const char* engine = std::getenv("SWEEP_ENGINE");
+  const bool on_engine = engine != nullptr && std::string(engine) == "1";
+  int flown = 0, met_there = 0;
+  double worst_there_pct = 0.0;
   std::mt19937 rng(seed);
   std::vector<Outcome> outcomes;
   for (int i = 0; i < count; ++i) {
@@ -167,6 +199,21 @@ int main(int argc, char** argv) {
                  res.solver.feasible ? "feasible"
                                      : ("infeasible: " + res.solver.violations.front()).c_str(),
                  res.solver.evaluations, cpu_s);
+    if (on_engine && res.solver.feasible) {
+      const std::optional<EngineFlight> there = fly_on_engine(r, res.plan);
+      if (!there) {
+        std::fprintf(stderr, "SWEEP_ENGINE=1 needs the sweep built with the tests\n");
+        return 2;
+      }
+      ++flown;
+      met_there += there->meets ? 1 : 0;
+      worst_there_pct = std::max(worst_there_pct, there->residual_of_peak_pct);
+      std::fprintf(stderr, "    on the engine: %s, residual %.2f %% (core %.2f %%), held slew %.3f "
+                           "deg, luff %.3f deg\n",
+                   there->meets ? "meets the tolerances" : "MISSES the tolerances",
+                   there->residual_of_peak_pct, res.metrics_servo.residual_of_peak_pct,
+                   there->held_slew_deg, there->held_luff_deg);
+    }
   }
   std::printf("workspace sweep: %d maneuvers, seed %u, %s, basis %s\n\n", count, seed,
               kSolverVersion, basis ? basis_name(*basis) : "default");
@@ -182,5 +229,10 @@ int main(int argc, char** argv) {
   print_row("saturation avoid", outcomes,
             [](const Outcome& o) { return o.saturation == Saturation::avoid; });
   print_row("**all**", outcomes, [](const Outcome&) { return true; });
+  if (on_engine) {
+    std::printf("\nflown on the independent engine: %d of %d feasible plans meet the tolerances "
+                "there, the largest residual there %.2f %% of the peak\n",
+                met_there, flown, worst_there_pct);
+  }
   return 0;
 }

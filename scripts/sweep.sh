@@ -6,7 +6,9 @@
 #                                             BASIS: piecewise_linear, shaped_step or
 #                                             bang_coast_bang)
 #
-# Environment: BUILD_DIR (default build-bench).
+# Environment: BUILD_DIR (default build-bench); SWEEP_ENGINE=1 also flies every feasible plan on
+# the tests' independent engine and prints how many meet the tolerances there; SWEEP_ONLY=KIND
+# optimizes one kind of maneuver alone.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -42,6 +42,8 @@ constexpr double kFirstShorteningStep = 0.2;
 constexpr double kDurationResolution_s = 0.05;
 constexpr double kShortenedRatio = 0.7;
 constexpr double kPinWeight = 3.0;
+// How much longer a plan may become for margin (keep_margin()).
+constexpr double kMarginDurationShare = 0.02;
 // Residual window, in end periods, that the solve's trials fly (the swing samples need two; the
 // rest shows the joints' creep): the point a solve ends at is flown on the full window.
 constexpr double kScreenPeriods = 2.5;
@@ -171,7 +173,7 @@ class FamilySolve {
       }
       if (ratio <= 1.0) {
         const double before_s = plan.duration_s();
-        if (!shorten(x, fraction, &ratio, &jacobian)) {
+        if (!shorten(x, fraction, &ratio, &jacobian) || !keep_margin(x, fraction, &ratio)) {
           out.stop_reason = "cancelled or evaluation budget reached";
           break;
         }
@@ -397,6 +399,26 @@ class FamilySolve {
       double ignored = 0.0;
       if (!evaluate(xj, fraction, &rj, &ignored, nullptr, &flown)) return false;
       J->col(static_cast<int>(j)) = (rj - r0) / (h / family_.unknown_scale(j));
+    }
+    return true;
+  }
+
+  // A plan that meets its tolerances by less than kShortenedRatio (the first solve ended there
+  // and no shorter plan kept that margin) is solved on towards kTargetRatio: a crane that is not
+  // exactly the model leaves a few hundredths of the tolerance more. The polished plan replaces
+  // it where it keeps more margin and ends at most kMarginDurationShare later (often a command
+  // sample). False when an evaluation was refused.
+  bool keep_margin(std::vector<double>& x, double fraction, double* ratio) {
+    if (*ratio <= kShortenedRatio) return true;
+    std::vector<double> polished = x;
+    double polished_ratio = kInfeasible;
+    Eigen::MatrixXd jacobian;  // fresh: the one carried along led the solve to this point
+    if (!solve(polished, fraction, kTargetRatio, &polished_ratio, &jacobian)) return false;
+    if (polished_ratio < *ratio &&
+        family_.plan_at(polished, fraction).duration_s() <=
+            (1.0 + kMarginDurationShare) * family_.plan_at(x, fraction).duration_s()) {
+      x = std::move(polished);
+      *ratio = polished_ratio;
     }
     return true;
   }
