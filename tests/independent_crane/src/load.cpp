@@ -70,8 +70,12 @@ void HangingLoad::derivative(const TipKinematics& tip, const JointMotion& cable_
   const Vector3d r1(x + kHookR), v1(x + kHookV), r2(x + kPayloadR), v2(x + kPayloadV);
   const Vector3d delta(x + kTipD), delta_v(x + kTipDV);
   const Vector3d p = tip.r + delta, p_v = tip.v + delta_v;
-  // Tip acceleration without the cable's pull: the rigid tip's, or the spring's on the deflection.
-  const Vector3d p0 = flexible_ ? Vector3d(tip.a - tip_w_ * tip_w_ * delta - 2.0 * tip_zeta_ * tip_w_ * delta_v) : tip.a;
+  // Tip acceleration without the cable's pull: the rigid tip's, or, for the tip mass on its
+  // spring, the spring's alone (the boom moves the spring's base, so the deflection feels the
+  // boom's acceleration as the pendulum does: delta'' = p0 + pull - tip.a below).
+  const Vector3d p0 = flexible_
+                          ? Vector3d(-tip_w_ * tip_w_ * delta - 2.0 * tip_zeta_ * tip_w_ * delta_v)
+                          : tip.a;
   const Vector3d d1 = r1 - p, d1_v = v1 - p_v, d2 = r2 - r1, d2_v = v2 - v1;
   const Vector3d f1 = applied(v1, p_v), f2 = applied(v2, v1);
   const double m1 = hook_mass_, m2 = payload_mass_, kappa = tip_compliance_;

@@ -105,6 +105,49 @@ TEST(IndependentCrane, ElasticBoomTipAndPendulumSwingInTheirCoupledModes) {
   EXPECT_NEAR(peaks[1], expected[1], 0.01);
 }
 
+// The boom's acceleration drives the tip's mass as well as the load: in the boom's frame the
+// tip on its spring feels -a like the pendulum does. Linearized, horizontal, per unit mass, with
+// x_t the deflection and x_p the payload relative to the rigid tip:
+//   x_t'' = -w^2 x_t - 2 zeta w x_t' + mu g (x_p - x_t) / l - a,   x_p'' = -g (x_p - x_t) / l - a.
+// A small slew with short ramps on ideal actuators, against this model driven by the rigid tip's
+// tangential acceleration rho * slew'' (the centripetal part is second order in a 3 deg move).
+TEST(IndependentCrane, TheBoomsAccelerationDrivesItsElasticTip) {
+  Crane crane{swingfree::paper_ideal_model()};
+  crane.boom_tip = FlexibleBoomTip{2.0, 0.03, 0.5};
+  const double l = 1.0, g = 9.81, w = 2.0 * 3.141592653589793 * 2.0, mu = 0.5, zeta = 0.03;
+  const double luff = deg_to_rad(45.0);
+  const swingfree::CraneGeometry& geo = crane.model.geometry;
+  const double rho = geo.pivot_offset_m + geo.boom_length_m * std::cos(luff);
+  JointCommands c;
+  const BangCoastBang move{0.13, 0.13, 2.0, deg_to_rad(3.0)};
+  c.of(Axis::slew) = move.to_rate_profile();
+  const double hz = 1000.0, duration = 6.0;
+  const MeasuredRun run =
+      fly(crane, c, StartConfiguration{0.0, luff, l}, duration, SensorModel::exact(hz));
+  // The slew's acceleration: the rate profile's slope (piecewise constant), from its samples.
+  const auto& profile = c.of(Axis::slew);
+  const double h = 1.0 / hz;
+  double xt = 0.0, vt = 0.0, xp = 0.0, vp = 0.0, err_sq = 0.0, ref_sq = 0.0;
+  for (std::size_t k = 0; k + 1 < run.size(); ++k) {
+    const double t = k * h;
+    const double a = rho * (profile.rate_at(t + h) - profile.rate_at(t)) / h;
+    // Semi-implicit Euler at 1 ms: the 2.3 Hz mode's phase error is 1e-4 per period.
+    const double at = -w * w * xt - 2.0 * zeta * w * vt + mu * g * (xp - xt) / l - a;
+    const double ap = -g * (xp - xt) / l - a;
+    vt += h * at;
+    vp += h * ap;
+    xt += h * vt;
+    xp += h * vp;
+    const double theta = (xp - xt) / l;
+    err_sq += std::pow(run.swing_tangential_rad[k + 1] - theta, 2);
+    ref_sq += theta * theta;
+  }
+  const double rel = std::sqrt(err_sq / ref_sq);
+  std::printf("elastic tip driven by the boom: the engine %.2f %% off the linear model\n",
+              100 * rel);
+  EXPECT_LT(rel, 0.05);
+}
+
 TEST(IndependentCrane, LoggerQuantizesSkewsAndAddsTheNoiseItIsGiven) {
   JointCommands c;
   c.of(Axis::slew) = BangCoastBang{0.8, 0.8, 3.0, deg_to_rad(30.0)}.to_rate_profile();
