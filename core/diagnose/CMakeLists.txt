@@ -7,6 +7,7 @@ swingfree_core_room(diagnose
     src/diagnosis_effects.cpp
     src/diagnosis_fit.cpp
     src/diagnosis_track.cpp
+    src/diagnosis_own_mode.cpp
     src/diagnosis_free_swing.cpp
     src/diagnosis.cpp
   LINKS swingfree::sim Eigen3::Eigen)

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "diagnosis_own_mode.hpp"
 #include "swingfree/diagnose/diagnosis_stages.hpp"
 
 namespace swingfree::detail {
@@ -27,20 +28,7 @@ FreeSwingRemainder free_swing_remainder(const CraneModel& model, const MeasuredR
   const std::array<const std::vector<double>*, 2> measured = {&run.swing_tangential_rad,
                                                              &run.swing_radial_rad};
   const std::size_t m = n - first;
-  // The model's mode: its swing of both channels (the spherical pendulum couples them) and their
-  // rates, plus a constant and a drift.
-  Eigen::MatrixXd basis(m, 6);
-  for (int c = 0; c < 2; ++c) {
-    const SmoothedSignal s = smooth_local_quadratic(*model_swing[c], run.sample_hz, 2);
-    for (std::size_t k = 0; k < m; ++k) {
-      basis(k, 2 * c) = (*model_swing[c])[first + k];
-      basis(k, 2 * c + 1) = s.rate[first + k];
-    }
-  }
-  for (std::size_t k = 0; k < m; ++k) {
-    basis(k, 4) = 1.0;
-    basis(k, 5) = static_cast<double>(k) / run.sample_hz;
-  }
+  const Eigen::MatrixXd basis = own_mode_basis(replay, run.sample_hz, first, m, false);
   const auto qr = basis.colPivHouseholderQr();
   FreeSwingRemainder out;
   for (int c = 0; c < 2; ++c) {
