@@ -184,7 +184,10 @@ json diagnosis_report_json(const DiagnosisReport& r, const std::vector<MeasuredR
         {"unexplained", r.unexplained},
         {"unexplained_where", r.unexplained ? cell_json(r.unexplained_where) : json(nullptr)},
         {"free_swing_off_mode_deg", deg(r.free_swing_off_mode_rad)},
-        {"free_swing_mode_missing", r.free_swing_mode_missing}}},
+        {"free_swing_mode_missing", r.free_swing_mode_missing},
+        {"tip_compliance_s2", {{"slew", r.tip_compliance_s2[0]}, {"luff", r.tip_compliance_s2[1]}}},
+        {"tip_compliance_swing_deg", deg(r.tip_compliance_swing_rad)},
+        {"tip_compliance_missing", r.tip_compliance_missing}}},
       {"remainder",
        {{"where", cell_json(r.calibrated.where())},
         {"localization", localization_json(r.calibrated)}}},
@@ -231,6 +234,13 @@ std::string diagnosis_summary(const DiagnosisReport& r) {
            format("%.3g°", deg(r.free_swing_off_mode_rad)) +
            " RMS of a motion the model's pendulum does not have (noise " +
            format("%.3g°", deg(r.noise_rms_rad)) + ")";
+    }
+    if (r.tip_compliance_missing) {
+      s += "; during the motion the cable's top lags the boom tip (" +
+           format("%.3g", r.tip_compliance_s2[0]) + " s² slew, " +
+           format("%.3g", r.tip_compliance_s2[1]) + " s² luff, " +
+           format("%.3g°", deg(r.tip_compliance_swing_rad)) +
+           " of swing): a mode the model's payload lacks";
     }
   } else if (r.unexplained_pct >= 20.0) {
     s += "; " + format("%.0f", r.unexplained_pct) + " % of the gap above the noise remains, in " +

@@ -9,5 +9,6 @@ swingfree_core_room(diagnose
     src/diagnosis_track.cpp
     src/diagnosis_own_mode.cpp
     src/diagnosis_free_swing.cpp
+    src/diagnosis_tip_compliance.cpp
     src/diagnosis.cpp
   LINKS swingfree::sim Eigen3::Eigen)

@@ -8,6 +8,7 @@
 
 #include "diagnosis_fit.hpp"
 #include "diagnosis_free_swing.hpp"
+#include "diagnosis_tip_compliance.hpp"
 #include "diagnosis_track.hpp"
 
 namespace swingfree {
@@ -204,16 +205,45 @@ class Diagnoser {
     // A mode the calibrated model lacks swings on after the commands end.
     report.free_swing_mode_missing =
         swing_gap_significant(excess_rms(report.free_swing_off_mode_rad, noise_));
-    const bool foreign_mode = report.free_swing_mode_missing;
+    const detail::TipCompliance compliance = heldout_tip_compliance();
+    report.tip_compliance_s2 = compliance.compliance_s2;
+    report.tip_compliance_swing_rad = compliance.swing_rms_rad;
+    // White noise gives two columns fitted over thousands of samples a few hundredths of its RMS;
+    // what a right model still misses (its own mode's amplitude and phase, the joints'
+    // smoothing) is taken out before the fit.
+    report.tip_compliance_missing =
+        compliance.swing_rms_rad >= options_.min_tip_compliance_noise_factor * noise_;
+    const bool foreign_mode = report.free_swing_mode_missing || report.tip_compliance_missing;
     report.unexplained = report.significant_gap &&
                          (report.selected.empty() || large_remainder || foreign_mode ||
                           std::any_of(report.selected.begin(), report.selected.end(), on_a_bound));
     if (report.unexplained) {
-      report.unexplained_where = foreign_mode && !large_remainder
-                                     ? largest_free_swing_cell(report.calibrated)
-                                     : report.calibrated.where();
+      const bool after_commands = report.free_swing_mode_missing;
+      report.unexplained_where =
+          large_remainder || !foreign_mode
+              ? report.calibrated.where()
+              : largest_payload_cell(report.calibrated, [after_commands](Phase p) {
+                  return (p == Phase::residual) == after_commands;
+                });
     }
     return report;
+  }
+
+  // The compliance fitted to every held-out run's remainder, each with its fold's model, and
+  // scored on runs it was not fitted on. An explicit split may hold out a single run, too few for
+  // that: its training runs join, with the split's model (the compliance is none of its effects).
+  detail::TipCompliance heldout_tip_compliance() const {
+    std::vector<detail::TipComplianceSums> sums;
+    for (std::size_t f = 0; f < folds_.size(); ++f) {
+      std::vector<std::size_t> scored = folds_[f].test;
+      if (!options_.holdout.empty()) {
+        scored.insert(scored.end(), folds_[f].train.begin(), folds_[f].train.end());
+      }
+      for (std::size_t i : scored) {
+        sums.push_back(detail::tip_compliance_sums(tracks_[f + 1].model, runs_[i]));
+      }
+    }
+    return detail::fit_tip_compliance(sums);
   }
 
   // RMS of the held-out runs' free-swing remainder off the mode of their fold's model.
@@ -230,14 +260,16 @@ class Diagnoser {
     return sum.count == 0 ? 0.0 : std::sqrt(sum.sse_rad2 / sum.count);
   }
 
-  // Where the free-swing test looks: the payload stage after the commands end, its larger channel.
-  static GapCell largest_free_swing_cell(const StageAnalysis& a) {
+  // Where a test for a mode the model lacks looks: the payload stage in the phases it tests (after
+  // the commands end, or during the motion), its largest cell.
+  template <class PhaseTest>
+  static GapCell largest_payload_cell(const StageAnalysis& a, PhaseTest tested) {
     GapCell best;
     best.stage = Stage::payload;
     best.channel = Channel::swing_tangential;
-    best.phase = Phase::residual;
+    best.phase = tested(Phase::residual) ? Phase::residual : Phase::coast;
     for (const GapCell& c : a.cells) {
-      if (c.stage == Stage::payload && c.phase == Phase::residual && c.share > best.share) best = c;
+      if (c.stage == Stage::payload && tested(c.phase) && c.share > best.share) best = c;
     }
     return best;
   }

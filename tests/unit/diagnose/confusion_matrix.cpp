@@ -81,9 +81,12 @@ void print_case(const DiagnosisCase& c, const DiagnosisReport& r, bool right, do
       std::printf(" %s=%.4g", s.candidate.params[i].name.c_str(), s.values[i]);
     }
   }
-  std::printf(" | free swing off the model's mode %.3f deg | joints %.2f -> %.2f floors ]\n",
-              rad_to_deg(r.free_swing_off_mode_rad), r.heldout_joint_rms_before_floors,
-              r.heldout_joint_rms_after_floors);
+  std::printf(" | free swing off the model's mode %.3f deg | tip compliance %.2g, %.2g s^2, "
+              "%.4f deg (%.2f noise) | joints %.2f -> %.2f floors ]\n",
+              rad_to_deg(r.free_swing_off_mode_rad), r.tip_compliance_s2[0], r.tip_compliance_s2[1],
+              rad_to_deg(r.tip_compliance_swing_rad),
+              r.noise_rms_rad > 0.0 ? r.tip_compliance_swing_rad / r.noise_rms_rad : 0.0,
+              r.heldout_joint_rms_before_floors, r.heldout_joint_rms_after_floors);
   std::fflush(stdout);
 }
 

@@ -14,6 +14,7 @@
 // keeps a motion the calibrated model's pendulum does not have.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -52,6 +53,9 @@ struct DiagnosisOptions {
   // parameter the runs pin down sits on its bound: the library's nearest effect is then not the
   // cause.
   double max_unexplained_pct{30.0};
+  // A compliance between the boom tip and the load that the model lacks counts when the swing it
+  // explains in the held-out remainder is at least this factor times the sensor noise.
+  double min_tip_compliance_noise_factor{0.5};
 };
 
 // A candidate scored in one round of forward selection.
@@ -120,10 +124,20 @@ struct DiagnosisReport {
   // ... and it is a significant gap of its own (the test of significant_gap): the verdict is then
   // unexplained, in the payload stage after the commands end.
   bool free_swing_mode_missing{false};
+  // The held-out payload-stage remainder (each run with its fold's model) regressed, over the
+  // whole run, on a lag of the cable's top behind the rigid boom tip proportional to the tip's
+  // acceleration (what a mode above the pendulum's adds below its frequency, e.g. an elastic boom
+  // tip), after what the model's own mode and the replay's joint smoothing can be: the lag per
+  // axis (slew, luff; s^2, positive when the cable's top lags) and the swing RMS it explains.
+  std::array<double, 2> tip_compliance_s2{};
+  double tip_compliance_swing_rad{0.0};
+  // ... that swing is at least DiagnosisOptions::min_tip_compliance_noise_factor times the noise:
+  // the verdict is then unexplained, in the payload stage during the motion.
+  bool tip_compliance_missing{false};
   // The gap is not (fully) explained by the library (DiagnosisOptions::max_unexplained_pct,
-  // free_swing_mode_missing); unexplained_where is the largest cell of what remains with the
-  // selected effects (of the payload stage after the commands end when only the free swing's
-  // test finds the remainder).
+  // free_swing_mode_missing, tip_compliance_missing); unexplained_where is the largest cell of
+  // what remains with the selected effects (of the payload stage after the commands end, or
+  // during the motion, when only the free swing's or the compliance's test finds the remainder).
   bool unexplained{false};
   GapCell unexplained_where{};
 };
