@@ -16,6 +16,7 @@
 #include "swingfree/sim/payload.hpp"
 
 namespace swingfree::detail {
+
 namespace {
 
 // Coast speeds tried, as fractions of the speed limit (or of a short move's own speed), fastest
@@ -223,8 +224,7 @@ class FamilySolve {
       return sink.result();
     }
     // simulate()'s samples, in chunks.
-    const std::size_t last =
-        static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9));
+    const std::size_t last = last_sample_index(options);
     std::optional<ForkableRun> run;
     std::optional<FlightSink> sink;
     if (base != nullptr && !base->checkpoints.empty()) {

@@ -71,10 +71,10 @@ std::vector<Mat2> transitions(const CableRamp& cable, double gravity, double h, 
 }
 
 // The program whose optimum is the travel-maximizing rate history of duration `duration_s` that
-// leaves the pendulum at rest, in the form of solve_two_row_lp. A rate step du at t_k changes theta' by -du / L(t_k), so the final
-// state is sum_k (u_k - u_(k-1)) b_k with b_k = Phi(tf, t_k) (0, -1/L(t_k)); per interval that is
-// u_k (b_k - b_(k+1)). The theta' row is divided by the final angular frequency to weigh both
-// rows alike.
+// leaves the pendulum at rest, in the form of solve_two_row_lp. A rate step du at t_k changes
+// theta' by -du / L(t_k), so the final state is sum_k (u_k - u_(k-1)) b_k with
+// b_k = Phi(tf, t_k) (0, -1/L(t_k)); per interval that is u_k (b_k - b_(k+1)). The theta' row
+// is divided by the final angular frequency to weigh both rows alike.
 struct TravelProgram {
   std::vector<double> c;
   std::vector<std::array<double, 2>> a;

@@ -379,9 +379,7 @@ SimulationStatus integrate(const CraneModel& model, const JointCommands& command
                            SampleSink& sink) {
   Integration<kLayout> run(model, start, options.sample_hz, options.max_step_s);
   if (!sink.on_sample(run.current(commands))) return SimulationStatus::stopped;
-  const std::size_t last_sample =
-      static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9));
-  return run.step_to(commands, last_sample, true, sink);
+  return run.step_to(commands, last_sample_index(options), true, sink);
 }
 
 SimulationStatus integrate(const CraneModel& model, const JointCommands& commands,
@@ -421,6 +419,10 @@ double servo_stable_step_s(const CraneModel& model) {
     if (pole > 0.0) step = std::min(step, 2.5 / pole);
   }
   return step;
+}
+
+std::size_t last_sample_index(const SimulationOptions& options) {
+  return static_cast<std::size_t>(std::floor(options.duration_s * options.sample_hz + 1e-9));
 }
 
 SimulationStatus simulate(const CraneModel& model, const JointCommands& commands,

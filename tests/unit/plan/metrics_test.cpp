@@ -186,9 +186,10 @@ TEST(Metrics, ASinkCopiedBeforeTheFirstChangeGoesOnAsTheChangedPlansOwnSink) {
   ForkableRun forked_run(run);
   MetricsSink forked(sink);
   forked.continue_under(b, spec_b);
-  const auto last = static_cast<std::size_t>(std::floor((spec_b.window_end_s + 1.0 / hz) * hz +
-                                                        1e-9));
-  forked_run.run_to(b, last, true, forked);
+  SimulationOptions to_window_end;  // evaluate_maneuver's run
+  to_window_end.sample_hz = hz;
+  to_window_end.duration_s = spec_b.window_end_s + 1.0 / hz;
+  forked_run.run_to(b, last_sample_index(to_window_end), true, forked);
   const ManeuverMetrics m = forked.result();
   const ManeuverMetrics fresh = evaluate_maneuver(model, b, start, spec_b, hz);
   ASSERT_TRUE(m.completed);

@@ -23,7 +23,8 @@ JointCommands plan(double late_s) {
   const double d = deg_to_rad(1.0);
   JointCommands c;
   c.of(Axis::slew) = RateProfile({0.0, 0.4, 2.0, 2.4}, {0.0, 10 * d, 10 * d, 0.0});
-  c.of(Axis::luff) = RateProfile({0.3, 0.8, 2.3 + late_s, 2.9 + late_s}, {0.0, -8 * d, -8 * d, 0.0});
+  c.of(Axis::luff) =
+      RateProfile({0.3, 0.8, 2.3 + late_s, 2.9 + late_s}, {0.0, -8 * d, -8 * d, 0.0});
   return c;
 }
 

@@ -73,6 +73,10 @@ SimulationStatus simulate(const CraneModel& model, const JointCommands& commands
                           const StartConfiguration& start, const SimulationOptions& options,
                           SampleSink& sink);
 
+// The index of the last sample simulate() delivers: the last k with k / sample_hz within the
+// duration (to rounding).
+std::size_t last_sample_index(const SimulationOptions& options);
+
 struct RunLog {
   std::vector<Sample> samples;
   SimulationStatus status{SimulationStatus::completed};
