@@ -4,12 +4,16 @@
 // BM_OptimizeMinTime (default options: both min_time families, no max_duration). Each iteration
 // is a full optimize() call. BM_MinTimeOverBounds: min_time in the bang-coast-bang basis from
 // the nine max_duration values of docs/optimizer.md's table (argument: max_duration in 10 ms),
-// kept out of the `Optimize` filter because it takes ~8 s. The workspace sweep is workspace_sweep.cpp.
+// kept out of the `Optimize` filter because it takes ~8 s. BM_ReferenceDuration: the paper
+// case's reference_duration_s (the speed-limited optimum of each axis), and
+// BM_SpeedLimitedOptimum one optimum of an 8 s travel on a 1 m cable. The workspace sweep is
+// workspace_sweep.cpp.
 #include <benchmark/benchmark.h>
 
 #include <optional>
 
 #include "swingfree/plan/optimizer.hpp"
+#include "swingfree/plan/reference_duration.hpp"
 
 namespace swingfree {
 namespace {
@@ -51,6 +55,26 @@ void BM_MinTimeOverBounds(benchmark::State& state) {
                            Basis::bang_coast_bang));
 }
 
+void BM_ReferenceDuration(benchmark::State& state) {
+  const ManeuverRequest r = paper_request(Objective::min_time, std::nullopt, std::nullopt);
+  double reference_s = 0.0;
+  for (auto _ : state) {
+    reference_s = reference_duration_s(r);
+    benchmark::DoNotOptimize(reference_s);
+  }
+  state.counters["reference_s"] = reference_s;
+}
+void BM_SpeedLimitedOptimum(benchmark::State& state) {
+  SpeedLimitedOptimum opt;
+  for (auto _ : state) {
+    opt = speed_limited_optimum(8.0, CableRamp{1.0, 1.0, 0.0}, 9.81);
+    benchmark::DoNotOptimize(opt);
+  }
+  state.counters["duration_s"] = opt.duration_s;
+}
+
+BENCHMARK(BM_ReferenceDuration)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpeedLimitedOptimum)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OptimizeResidual)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_OptimizeMinTime)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_MinTimeOverBounds)
