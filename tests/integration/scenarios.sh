@@ -223,14 +223,14 @@ scenario_documents_and_listing() {
   cursor=$(field .next_cursor)
   expect_status "$(request GET "/v1/maneuvers?limit=2&cursor=$cursor")" 200 "second page"
   [[ "$(field '.maneuvers | length')" == 1 && "$(field .next_cursor)" == null ]] || fail "page 2: $(body)"
-  # Diagnoses live in the same table (solver version swingfree-diag/5): interleave some with the
+  # Diagnoses live in the same table (solver version swingfree-diag/6): interleave some with the
   # maneuvers' keys (before the first, two after each of the first two) and page one at a time.
   # Every page that has a next_cursor is full, and the pages list each maneuver once, in order.
   local keys k
   keys=$(sql 'SELECT key FROM maneuvers ORDER BY key' | tr '\n' ' ')
   for k in 0 $(echo "$keys" | cut -d' ' -f1-2); do
     for suffix in a b; do
-      sql "INSERT INTO maneuvers VALUES ('${k}${suffix}', '{\"diagnosis\":{}}', '{}', 0, 'swingfree-diag/5')"
+      sql "INSERT INTO maneuvers VALUES ('${k}${suffix}', '{\"diagnosis\":{}}', '{}', 0, 'swingfree-diag/6')"
     done
   done
   local listed="" page

@@ -241,8 +241,11 @@ std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run) {
 }
 
 double stable_step_s(const CraneModel& model) {
-  constexpr double kDefaultStep_s = 0.0025;
-  return std::min(kDefaultStep_s, servo_stable_step_s(model));
+  // simulate() sub-steps the servos within servo_stable_step_s, but not below a sixteenth of the
+  // payload's step: a faster servo gets a payload step that keeps its sub-step unfloored.
+  constexpr double kSubStepsAtTheFloor = 16.0;
+  return std::min(SimulationOptions{}.max_step_s,
+                  kSubStepsAtTheFloor * servo_stable_step_s(model));
 }
 
 }  // namespace swingfree

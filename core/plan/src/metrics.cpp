@@ -203,10 +203,12 @@ class StoppableMetricsSink final : public SampleSink {
 
 ManeuverMetrics evaluate_maneuver(const CraneModel& model, const JointCommands& commands,
                                   const StartConfiguration& start, const MetricsSpec& spec,
-                                  double sample_hz, const MetricsStop& stop) {
+                                  double sample_hz, const MetricsStop& stop,
+                                  double max_step_s) {
   MetricsSink sink(model, commands, start, spec);
   SimulationOptions options;
   options.sample_hz = sample_hz;
+  options.max_step_s = max_step_s;
   options.duration_s = spec.window_end_s + 1.0 / sample_hz;
   if (stop) {
     StoppableMetricsSink stoppable(sink, spec.command_end_s, stop);

@@ -9,6 +9,16 @@
 
 namespace swingfree {
 
+namespace {
+
+// Γ's optima, what the residual objective minimizes, are about 1e-6 rad s deep; the default
+// 10 ms step's swing error on the ideal paper maneuver (8.8e-7 deg, convergence_test) is up to a
+// tenth of that and steered the polish between near-equal optima. Its flights step 5 ms (a
+// sixteenth of that error; the servos' sub-steps stay the same).
+constexpr double kResidualObjectiveStep_s = 0.005;
+
+}  // namespace
+
 ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverPlan& plan,
                                        const CraneModel& model, double start_cable_m,
                                        const MetricsStop& stop, double window_periods) {
@@ -22,7 +32,9 @@ ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverP
   spec.hold_from_s =
       spec.command_end_s +
       pendulum_period_s(model.geometry, std::max(start.cable_m, end.cable_m));
-  return evaluate_maneuver(model, plan.commands(), start, spec, r.sample_hz, stop);
+  const double step_s = r.objective == Objective::residual ? kResidualObjectiveStep_s
+                                                            : SimulationOptions{}.max_step_s;
+  return evaluate_maneuver(model, plan.commands(), start, spec, r.sample_hz, stop, step_s);
 }
 
 ManeuverMetrics evaluate_plan(const ManeuverRequest& r, const ManeuverPlan& plan,

@@ -38,7 +38,10 @@ struct Layout {
       kLayout == StateLayout::compact ? kCompactAxisStates : kAxisStates;
   static constexpr int kSwingBase = kPerAxis * kAxisCount;
   using State = std::array<double, kSwingBase + 4>;
+  using Axes = std::array<double, kSwingBase>;  // the axes' part of State
 };
+
+using SwingVector = std::array<double, 4>;
 
 // The shortest step a run takes, as a share of the caller's step bound (SimulationOptions).
 constexpr double kMinStepShare = 1.0 / 16.0;
@@ -49,6 +52,8 @@ struct AxisDrive {
   ServoParams params{};
   AxisEffects effects{};
   double joint_per_motor{1.0};  // joint units per motor rad: 1/N (slew, luff), r/N (hoist)
+  double motor_per_joint{1.0};  // its inverse, and the motor's 1 / tau: the run multiplies
+  double inverse_tau_per_s{0.0};  // rather than divides in its inner loop
   double start{0.0};            // joint position at t = 0 (rad or m)
   double rest_error_rad{0.0};   // command minus motor angle held at rest
 };
@@ -122,6 +127,8 @@ class RunDynamics {
       const double joint_per_servo_rad =
           a == static_cast<int>(Axis::hoist) ? model.geometry.drum_radius_m : 1.0;
       d.joint_per_motor = joint_per_servo_rad / d.params.gear_ratio;
+      d.motor_per_joint = d.params.gear_ratio / joint_per_servo_rad;
+      d.inverse_tau_per_s = 1.0 / d.params.tau_s;
       d.start = starts[a];
       if (servo) servo_rest_position_error(d.params, &d.rest_error_rad);
       no_drive_effects_ = no_drive_effects_ && has_no_drive_effects(d.effects);
@@ -157,12 +164,14 @@ class RunDynamics {
     AxisMotion m{s[kCommandDone], u, du};
     if (d.servo) {
       const double motor_angle = s[kMotorAngle], motor_rate = s[kMotorRate];
-      const double error = d.rest_error_rad + s[kCommandDone] / d.joint_per_motor - motor_angle;
-      double v_m = servo_motor_voltage(d.params, u / d.joint_per_motor, motor_rate, error);
+      const double error = d.rest_error_rad + s[kCommandDone] * d.motor_per_joint - motor_angle;
+      double v_m = servo_motor_voltage(d.params, u * d.motor_per_joint, motor_rate, error);
       if (kLayout == StateLayout::full && e.coulomb_friction_V != 0.0) {
         v_m -= e.coulomb_friction_V * std::tanh(motor_rate / e.coulomb_friction_width_rad_s);
       }
-      const double motor_acc = servo_motor_acceleration(d.params, v_m, motor_rate);
+      // Eq 8 (servo_motor_acceleration) with 1 / tau precomputed.
+      const double motor_acc =
+          (d.params.km_rad_per_V_s * v_m - motor_rate) * d.inverse_tau_per_s;
       dx[kMotorAngle] = motor_rate;
       dx[kMotorRate] = motor_acc;
       m = {d.joint_per_motor * motor_angle, d.joint_per_motor * motor_rate,
@@ -183,27 +192,30 @@ class RunDynamics {
     return m;
   }
 
+  // The axes' states' derivatives, and the joints' motion, at time t: the axes never feel the
+  // payload, so they are integrated on their own (Integration::step).
   template <StateLayout kLayout>
-  void derivative(double t, const typename Layout<kLayout>::State& x, const RateSegment* seg,
-                  typename Layout<kLayout>::State& dx) const {
-    constexpr int kPerAxis = Layout<kLayout>::kPerAxis, kSwingBase = Layout<kLayout>::kSwingBase;
+  void axis_derivative(double t, const typename Layout<kLayout>::Axes& x, const RateSegment* seg,
+                       typename Layout<kLayout>::Axes& dx, JointKinematics& q) const {
+    constexpr int kPerAxis = Layout<kLayout>::kPerAxis;
     AxisMotion m[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) {
       m[a] = axis_motion<kLayout>(a, t, seg[a], &x[kPerAxis * a], &dx[kPerAxis * a]);
     }
     const double cable_m = m[2].position + model_.effects.cable_length_offset_m;
-    const JointKinematics q{m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
-                            m[1].acc,      cable_m,       m[2].rate, m[2].acc};
-    const SwingState s{x[kSwingBase], x[kSwingBase + 1], x[kSwingBase + 2], x[kSwingBase + 3]};
+    q = {m[0].position, m[0].rate, m[0].acc, m[1].position, m[1].rate,
+         m[1].acc,      cable_m,   m[2].rate, m[2].acc};
+  }
+
+  // The swing's derivatives (θ1, θ2, θ̇1, θ̇2) under the joints' motion q.
+  void swing_derivative(const JointKinematics& q, const SwingVector& x, SwingVector& dx) const {
+    const SwingState s{x[0], x[1], x[2], x[3]};
     const SwingAcceleration acc = swing_acceleration(model_.geometry, model_.effects, q, s);
-    dx[kSwingBase] = s.tangential_rate;
-    dx[kSwingBase + 1] = s.radial_rate;
-    dx[kSwingBase + 2] = acc.tangential;
-    dx[kSwingBase + 3] = acc.radial;
+    dx = {s.tangential_rate, s.radial_rate, acc.tangential, acc.radial};
   }
 
   // Keeps the backlash state inside its gap despite the integrator's discrete steps.
-  void constrain(typename Layout<StateLayout::full>::State& x) const {
+  void constrain(typename Layout<StateLayout::full>::Axes& x) const {
     for (int a = 0; a < kAxisCount; ++a) {
       const AxisEffects& e = drive_[a].effects;
       if (e.backlash <= 0.0) continue;
@@ -283,13 +295,14 @@ class Integration final : public detail::ResumableRun {
   Integration(const CraneModel& model, const StartConfiguration& start, double sample_hz,
               double max_step_s)
       : dyn_(model, start), sample_hz_(sample_hz) {
-    const double sample_dt = 1.0 / sample_hz;
-    // Within the servo loops' stable step, but not below kMinStepShare of the caller's bound: a
+    // The payload steps at most max_step_s, dividing the sample interval. The servo loops are
+    // sub-stepped within their stable step, but not below kMinStepShare of the caller's bound: a
     // model that needs less (a motor of microseconds) diverges, as its run then says, rather
     // than taking unbounded time.
-    const double step_s =
-        std::max(std::min(max_step_s, servo_stable_step_s(model)), kMinStepShare * max_step_s);
-    h_nominal_ = sample_dt / std::ceil(sample_dt / step_s - 1e-9);
+    const double sample_dt = 1.0 / sample_hz;
+    h_payload_ = sample_dt / std::ceil(sample_dt / max_step_s - 1e-9);
+    h_servo_ = std::max(std::min(h_payload_, servo_stable_step_s(model)),
+                        kMinStepShare * max_step_s);
     const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
     x_[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
     x_[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;
@@ -346,27 +359,99 @@ class Integration final : public detail::ResumableRun {
   }
 
  private:
-  // Within [t_, t_stop] every axis sees one linear piece of its command.
+  using Axes = typename Layout<kLayout>::Axes;
+
+  // Within [t_, t_stop] every axis sees one linear piece of its command. The axes never feel the
+  // payload: they are integrated first, in sub-steps within the servo's stable step, and the
+  // payload then takes classic RK4 steps on the joints' motion at each step's start, midpoint
+  // and end (docs/physics.md, "Integration").
   void step(const JointCommands& commands, double t_stop) {
     const double t_mid = 0.5 * (t_ + t_stop);
     RateSegment seg[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn_.delayed_segment(commands, a, t_mid);
-    const auto derivative = [&](double ts, const State& xs, State& dxs) {
-      dyn_.template derivative<kLayout>(ts, xs, seg, dxs);
-    };
     const int n_steps =
-        std::max(1, static_cast<int>(std::ceil((t_stop - t_) / h_nominal_ - 1e-6)));
+        std::max(1, static_cast<int>(std::ceil((t_stop - t_) / h_payload_ - 1e-6)));
     const double h = (t_stop - t_) / n_steps;
+    // Sub-steps per half step: the midpoint must be a sub-step boundary.
+    const int n_half = std::max(1, static_cast<int>(std::ceil(0.5 * h / h_servo_ - 1e-6)));
+
+    Axes axes, scratch;
+    std::copy(x_.begin(), x_.begin() + kSwingBase, axes.begin());
+    SwingVector swing;
+    std::copy(x_.begin() + kSwingBase, x_.end(), swing.begin());
+    JointKinematics q_start, q_mid, q_end;
+    dyn_.template axis_derivative<kLayout>(t_, axes, seg, scratch, q_start);
     for (int i = 0; i < n_steps; ++i) {
-      detail::rk4_step(derivative, t_ + i * h, h, x_);
-      if constexpr (kLayout == StateLayout::full) dyn_.constrain(x_);
+      const double t0 = t_ + i * h;
+      advance_axes(seg, t0, 0.5 * h, n_half, axes, q_mid);
+      advance_axes(seg, t0 + 0.5 * h, 0.5 * h, n_half, axes, q_end);
+      JointKinematics a_start = q_start, a_mid = q_mid, a_end = q_end;
+      match_joint_impulses(h, a_start, a_mid, a_end);
+      payload_step(h, a_start, a_mid, a_end, swing);
+      q_start = q_end;
     }
+    std::copy(axes.begin(), axes.end(), x_.begin());
+    std::copy(swing.begin(), swing.end(), x_.begin() + kSwingBase);
     t_ = t_stop;
+  }
+
+  // The axes over [t0, t0 + span] in n RK4 sub-steps; q: the joints' motion at the end.
+  void advance_axes(const RateSegment* seg, double t0, double span, int n, Axes& axes,
+                    JointKinematics& q) const {
+    JointKinematics unused;
+    const auto derivative = [&](double ts, const Axes& xs, Axes& dxs) {
+      dyn_.template axis_derivative<kLayout>(ts, xs, seg, dxs, unused);
+    };
+    const double hs = span / n;
+    for (int j = 0; j < n; ++j) {
+      detail::rk4_step(derivative, t0 + j * hs, hs, axes);
+      if constexpr (kLayout == StateLayout::full) dyn_.constrain(axes);
+    }
+    Axes scratch;
+    dyn_.template axis_derivative<kLayout>(t0 + span, axes, seg, scratch, q);
+  }
+
+  // The servo's fast pole shapes the joints' acceleration within a step; RK4's three samples of
+  // it would misplace the kick the payload gets. Each axis' samples are shifted by c0 + c1 τ
+  // (τ = 0, 1/2, 1 across the step) so that the payload step's quadratures of the acceleration
+  // give the joint's exact rate change and travel (from the sub-stepped axes).
+  static void match_joint_impulses(double h, JointKinematics& q0, JointKinematics& qm,
+                                   JointKinematics& q1) {
+    const auto match = [h](double x0, double v0, double& a0, double& am, double x1, double v1,
+                           double& a1) {
+      const double rate_gap = (v1 - v0 - h * (a0 + 4.0 * am + a1) / 6.0) / h;
+      const double travel_gap = (x1 - x0 - h * v0 - h * h * (a0 / 6.0 + am / 3.0)) / (h * h);
+      const double c1 = 6.0 * rate_gap - 12.0 * travel_gap;
+      const double c0 = -2.0 * rate_gap + 6.0 * travel_gap;
+      a0 += c0;
+      am += c0 + 0.5 * c1;
+      a1 += c0 + c1;
+    };
+    match(q0.slew_rad, q0.slew_rate, q0.slew_acc, qm.slew_acc, q1.slew_rad, q1.slew_rate,
+          q1.slew_acc);
+    match(q0.luff_rad, q0.luff_rate, q0.luff_acc, qm.luff_acc, q1.luff_rad, q1.luff_rate,
+          q1.luff_acc);
+    match(q0.cable_m, q0.cable_rate, q0.cable_acc, qm.cable_acc, q1.cable_m, q1.cable_rate,
+          q1.cable_acc);
+  }
+
+  void payload_step(double h, const JointKinematics& q_start, const JointKinematics& q_mid,
+                    const JointKinematics& q_end, SwingVector& x) const {
+    SwingVector k1, k2, k3, k4, tmp;
+    dyn_.swing_derivative(q_start, x, k1);
+    for (int i = 0; i < 4; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
+    dyn_.swing_derivative(q_mid, tmp, k2);
+    for (int i = 0; i < 4; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
+    dyn_.swing_derivative(q_mid, tmp, k3);
+    for (int i = 0; i < 4; ++i) tmp[i] = x[i] + h * k3[i];
+    dyn_.swing_derivative(q_end, tmp, k4);
+    for (int i = 0; i < 4; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
   }
 
   RunDynamics dyn_;
   double sample_hz_;
-  double h_nominal_{0.0};
+  double h_payload_{0.0};  // the payload's nominal step
+  double h_servo_{0.0};    // the axes' nominal sub-step
   State x_{};
   double t_{0.0};        // time of x_: the sample k_ once a chunk is done
   std::size_t k_{0};     // the sample reached

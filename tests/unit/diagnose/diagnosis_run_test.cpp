@@ -113,10 +113,12 @@ TEST(ReplaySignals, OfTheSmoothedMeasuredJointsFollowTheSimulatedSwing) {
 
 TEST(StableStep, ShrinksWithAFasterMotor) {
   CraneModel m = paper_servo_model();
-  EXPECT_DOUBLE_EQ(stable_step_s(m), 0.0025);
-  m.actuators.of(Axis::slew).tau_s = 0.004;
-  EXPECT_LT(stable_step_s(m), 0.0014);
-  EXPECT_DOUBLE_EQ(stable_step_s(paper_ideal_model()), 0.0025);
+  EXPECT_DOUBLE_EQ(stable_step_s(m), 0.01);
+  // A 0.2 ms motor: its servo sub-step (61 us) would be floored at a sixteenth of 10 ms.
+  m.actuators.of(Axis::slew).tau_s = 0.0002;
+  EXPECT_DOUBLE_EQ(stable_step_s(m), 16.0 * servo_stable_step_s(m));
+  EXPECT_LT(stable_step_s(m), 0.001);
+  EXPECT_DOUBLE_EQ(stable_step_s(paper_ideal_model()), 0.01);
 }
 
 }  // namespace

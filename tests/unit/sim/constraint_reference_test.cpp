@@ -208,7 +208,8 @@ struct Agreement {
   double max_difference_deg{0.0}, max_swing_deg{0.0};
 };
 Agreement compare_with_reference(const CraneModel& model, const Maneuver& m, double duration_s,
-                                  double core_step_s = SimulationOptions{}.max_step_s) {
+                                  double core_step_s = SimulationOptions{}.max_step_s,
+                                  int reference_steps_per_sample = 100) {
   const JointCommands commands = test::bcb_commands(m.slew, m.luff, m.hoist);
   SimulationOptions options;
   options.duration_s = duration_s;
@@ -221,7 +222,7 @@ Agreement compare_with_reference(const CraneModel& model, const Maneuver& m, dou
   Agreement out;
   for (std::size_t k = 0; k < log.samples.size(); ++k) {
     const Sample& s = log.samples[k];
-    if (k > 0) reference.advance(log.samples[k - 1].t_s, dt, 100);
+    if (k > 0) reference.advance(log.samples[k - 1].t_s, dt, reference_steps_per_sample);
     const auto ref = reference.swing_rad(s.t_s);
     out.max_difference_deg = std::max(
         {out.max_difference_deg, rad_to_deg(std::abs(s.swing_tangential_rad - ref[0])),
@@ -241,8 +242,12 @@ Maneuver three_axis_maneuver() {
                   StartConfiguration{0.0, deg_to_rad(40.0), 1.2}};
 }
 
+// The ideal-actuator comparisons run the core at 2.5 ms: their bound is that step's RK4 error.
+constexpr double kIdealCoreStep_s = 0.0025;
+
 TEST(ConstraintReference, ThreeAxisManeuverWithHoistingAgrees) {
-  const Agreement a = compare_with_reference(paper_ideal_model(), three_axis_maneuver(), 6.0);
+  const Agreement a =
+      compare_with_reference(paper_ideal_model(), three_axis_maneuver(), 6.0, kIdealCoreStep_s);
   std::printf("three-axis maneuver: max swing %.3f deg, max difference %.3e deg\n",
               a.max_swing_deg, a.max_difference_deg);
   EXPECT_GT(a.max_swing_deg, 5.0);  // a maneuver that actually swings the payload
@@ -264,7 +269,7 @@ TEST(ConstraintReference, PivotOffsetWindAndDampingAgree) {
   const CraneModel model = with_offset_wind_and_damping(paper_ideal_model());
   Maneuver m = three_axis_maneuver();
   m.start.slew_rad = deg_to_rad(-25.0);
-  const Agreement a = compare_with_reference(model, m, 6.0);
+  const Agreement a = compare_with_reference(model, m, 6.0, kIdealCoreStep_s);
   std::printf("with offset, wind, damping: max swing %.3f deg, max difference %.3e deg\n",
               a.max_swing_deg, a.max_difference_deg);
   EXPECT_GT(a.max_swing_deg, 5.0);
@@ -279,17 +284,22 @@ TEST(ConstraintReference, ServosHoistDrumAndAeroDragAgree) {
   const Maneuver m = three_axis_maneuver();
   const Agreement coarse = compare_with_reference(model, m, 6.0);
   const Agreement fine = compare_with_reference(model, m, 6.0, 0.0001);
+  const Agreement finer = compare_with_reference(model, m, 6.0, 0.000025, 400);
   std::printf("servos, drum, drag: max swing %.3f deg, max difference %.3e deg at the core's "
-              "default step, %.3e deg at 0.1 ms\n",
-              coarse.max_swing_deg, coarse.max_difference_deg, fine.max_difference_deg);
+              "default step, %.3e deg at 0.1 ms, %.3e deg with both at 0.025 ms\n",
+              coarse.max_swing_deg, coarse.max_difference_deg, fine.max_difference_deg,
+              finer.max_difference_deg);
   EXPECT_GT(coarse.max_swing_deg, 5.0);
-  // Measured 5.1e-6 deg at the default 2.5 ms: the core's local error where a saturation or
-  // dead-zone kink falls inside a step (docs/physics.md, "Integration"; convergence_test
-  // measures 3.2e-6 deg on the paper's servo maneuver).
+  // Measured 7.1e-6 deg at the default step (10 ms, the servos in 2.5 ms sub-steps): the core's
+  // local error where a saturation or dead-zone kink falls inside a sub-step (docs/physics.md,
+  // "Integration"; convergence_test measures 5.4e-6 deg on the paper's servo maneuver).
   EXPECT_LT(coarse.max_difference_deg, 1.5e-5);
-  // At the reference's own 0.1 ms step the formulations agree to round-off: measured 9.9e-12 deg
-  // over 60,000 steps.
-  EXPECT_LT(fine.max_difference_deg, 1e-10);
+  // The core sub-steps its servos within each payload step and the reference steps both
+  // together, so their errors at the kinks differ even at equal steps: the difference is the
+  // two discretizations' and must vanish as both refine. Measured 5.7e-9 deg at 0.1 ms and
+  // 7.9e-10 deg at 0.025 ms (7.3-fold; at least first order asserted).
+  EXPECT_LT(fine.max_difference_deg, 1e-8);
+  EXPECT_LT(finer.max_difference_deg, fine.max_difference_deg / 4.0);
 }
 
 }  // namespace

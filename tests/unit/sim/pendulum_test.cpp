@@ -19,13 +19,15 @@ constexpr double kCable_m = 1.0;
 
 // A run of the free pendulum released at rest from the given swing angles.
 RunLog free_swing(double tangential_rad, double radial_rad, double duration_s,
-                  double sample_hz = SimulationOptions{}.sample_hz) {
+                  double sample_hz = SimulationOptions{}.sample_hz,
+                  double max_step_s = SimulationOptions{}.max_step_s) {
   CraneModel model = paper_ideal_model();
   model.effects.initial_swing_tangential_rad = tangential_rad;
   model.effects.initial_swing_radial_rad = radial_rad;
   SimulationOptions options;
   options.duration_s = duration_s;
   options.sample_hz = sample_hz;
+  options.max_step_s = max_step_s;
   const RunLog log =
       simulate_run(model, JointCommands{}, {0.3, deg_to_rad(50.0), kCable_m}, options);
   EXPECT_EQ(log.status, SimulationStatus::completed);
@@ -129,7 +131,8 @@ TEST(FreePendulum, TiltedReleaseStaysPlanarWithPlanarPeriod) {
   const double t0 = deg_to_rad(30.0), r0 = deg_to_rad(40.0);
   const double theta0 = std::acos(std::cos(t0) * std::cos(r0));
   const double exact_s = exact_pendulum_period_s(kCable_m, g.gravity_mps2, theta0);
-  const RunLog log = free_swing(t0, r0, 20 * exact_s);
+  // A 50° swing at a 2.5 ms step: the bound below is that step's integrator error.
+  const RunLog log = free_swing(t0, r0, 20 * exact_s, SimulationOptions{}.sample_hz, 0.0025);
   // Horizontal cable direction (u.e_r, u.e_t) = (sin r cos t, sin t) keeps its azimuth.
   const double az = std::atan2(std::sin(t0), std::sin(r0) * std::cos(t0));
   double off_plane = 0.0;
@@ -141,8 +144,8 @@ TEST(FreePendulum, TiltedReleaseStaysPlanarWithPlanarPeriod) {
   const double period_s = measured_period_s(log, true);
   std::printf("tilted release: off-plane %.2e, period rel error %.2e\n", off_plane,
               period_s / exact_s - 1.0);
-  // The off-plane drift is the integrator's: 1.2e-8 at the default step, falling 16-fold per
-  // halving of the step (fourth order).
+  // The off-plane drift is the integrator's: 1.2e-8 at 2.5 ms, falling 16-fold per halving of
+  // the step (fourth order; 3.1e-6 at the default 10 ms, as fourth order predicts).
   EXPECT_LT(off_plane, 1e-7);
   EXPECT_NEAR(period_s / exact_s, 1.0, 1e-6);
 }

@@ -18,7 +18,7 @@
 namespace swingfree::server {
 
 // Names the diagnosis algorithm inside its canonical requests (so in their cache keys).
-inline constexpr const char* kDiagnosisVersion = "swingfree-diag/5";
+inline constexpr const char* kDiagnosisVersion = "swingfree-diag/6";
 
 // Validates a diagnosis body (InputError naming the field, e.g. "runs[1].csv: line 7, column
 // t") and returns its canonical form: the model resolved, the runs' CSV text as sent.

@@ -85,8 +85,9 @@ double swing_noise_rms_rad(const MeasuredRun& run);
 // each axis' SI unit (rad, m). 0 for an axis whose log never changes.
 std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run);
 
-// The step the diagnosis simulates with: the default 2.5 ms, smaller for a faster motor or a
-// sharper coulomb friction (servo_stable_step_s).
+// The payload step the diagnosis simulates with: the default 10 ms, smaller where a much faster
+// motor or a much sharper coulomb friction needs servo sub-steps below a sixteenth of it
+// (servo_stable_step_s).
 double stable_step_s(const CraneModel& model);
 
 }  // namespace swingfree

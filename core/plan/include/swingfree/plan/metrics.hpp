@@ -123,6 +123,7 @@ using MetricsStop = std::function<bool(const ManeuverMetrics& so_far)>;
 // With `stop`, the run may end early: the metrics are then those so far, with completed false.
 ManeuverMetrics evaluate_maneuver(const CraneModel& model, const JointCommands& commands,
                                   const StartConfiguration& start, const MetricsSpec& spec,
-                                  double sample_hz, const MetricsStop& stop = {});
+                                  double sample_hz, const MetricsStop& stop = {},
+                                  double max_step_s = SimulationOptions{}.max_step_s);
 
 }  // namespace swingfree

@@ -13,7 +13,8 @@ namespace swingfree {
 // Metrics of the plan flown on `model` from the request's start, with the start cable length
 // replaced by start_cable_m and the end cable length moved by the same amount (the hoist distance
 // is kept). With `stop`, the run may end early (evaluate_maneuver). window_periods: the residual
-// window's length (make_metrics_spec).
+// window's length (make_metrics_spec). The residual objective's runs take a 5 ms step, the
+// others the simulator's default.
 ManeuverMetrics evaluate_plan_at_cable(const ManeuverRequest& r, const ManeuverPlan& plan,
                                        const CraneModel& model, double start_cable_m,
                                        const MetricsStop& stop = {},

@@ -1,7 +1,8 @@
 // Simulation of a crane run: the joint servos (or ideal actuators) driven by joint-rate commands,
 // and the payload driven by the resulting joint motion. Fixed-step classic Runge-Kutta (RK4),
-// with every step boundary on the sample grid and on the commands' knots, so a step never
-// straddles a kink of the command (docs/physics.md, "Integration").
+// the servo loops in sub-steps of the payload's step, with every step boundary on the sample grid
+// and on the commands' knots, so a step never straddles a kink of the command (docs/physics.md,
+// "Integration").
 #pragma once
 
 #include <array>
@@ -23,9 +24,10 @@ struct StartConfiguration {
 struct SimulationOptions {
   double duration_s{0.0};     // simulated span, from t = 0
   double sample_hz{100.0};    // output samples at t = k / sample_hz, k = 0, 1, ...
-  // Integrator step bound; the step divides the sample interval and never exceeds the model's
-  // servo_stable_step_s, unless that is below a sixteenth of this bound (then a sixteenth).
-  double max_step_s{0.0025};
+  // The payload's step bound; the step divides the sample interval. The servo loops take
+  // sub-steps within it of at most the model's servo_stable_step_s, unless that is below a
+  // sixteenth of this bound (then a sixteenth).
+  double max_step_s{0.01};
 };
 
 // The largest fixed RK4 step at which the model's servo loops stay stable (HUGE_VAL for ideal
