@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <optional>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "swingfree/plan/plan_evaluation.hpp"
 #include "swingfree/sim/forkable_run.hpp"
 #include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
 
 namespace swingfree::detail {
 
@@ -135,6 +137,44 @@ struct FlightRecord {
   std::vector<FlightCheckpoint> checkpoints;  // at samples 0, kCheckpointSamples, ...
 };
 
+// Under `saturation: avoid` a coast is not solved where its seed leaves a joint creeping across
+// the hold window by more than kUnreachableCreep tolerances each way of its middle: within the
+// servo's linear range no command drains the integral path's error faster than its slow mode
+// (docs/optimizer.md, "What the servo model allows"), and the solve's small changes of the
+// commanded distance and levels do not change that; slower coasts wind up less error.
+constexpr double kUnreachableCreep = 2.0;
+
+// The joint travel (rad) between t0_s and t1_s, both after the command's end, from the axis'
+// servo integrated alone (servo_position_errors_rad).
+double creep_between_rad(const ServoParams& p, const RateProfile& command, double t0_s,
+                         double t1_s) {
+  double start_error = 0.0;
+  if (!servo_rest_position_error(p, &start_error)) return 0.0;
+  const std::vector<double> e = servo_position_errors_rad(
+      p, command, start_error, {std::min(t0_s, t1_s), std::max(t0_s, t1_s)});
+  return std::abs(e[0] - e[1]) / p.gear_ratio;
+}
+
+bool hold_out_of_reach(const ManeuverRequest& r, const ManeuverPlan& seed_plan) {
+  if (r.saturation != Saturation::avoid || r.model.actuators.model != ActuatorModel::servo) {
+    return false;
+  }
+  const JointCommands commands = seed_plan.commands();
+  const double tf = seed_plan.duration_s();
+  const double hold_from_s =
+      tf + pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
+  const double window_end_s =
+      tf + kResidualWindowPeriods * pendulum_period_s(r.model.geometry, r.end.cable_m);
+  for (Axis a : {Axis::slew, Axis::luff}) {
+    const RateProfile& command = commands.axis[static_cast<int>(a)];
+    if (command.empty()) continue;
+    const double creep_rad =
+        creep_between_rad(r.model.actuators.of(a), command, hold_from_s, window_end_s);
+    if (0.5 * creep_rad > kUnreachableCreep * r.position_tolerance_rad) return true;
+  }
+  return false;
+}
+
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
@@ -153,8 +193,13 @@ class FamilySolve {
     // one without max_duration, so that the bound cannot change the search).
     const double horizon_s = own_time_horizon_s(r_);
     int stalled = 0;  // slower coasts in a row that brought no progress
-    for (double fraction : kSpeedFractions) {
+    for (std::size_t i = 0; i < std::size(kSpeedFractions); ++i) {
+      const double fraction = kSpeedFractions[i];
       std::vector<double> x = family_.seed(fraction);
+      const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
+      const bool slower_left =
+          i + 1 < std::size(kSpeedFractions) && seed_plan.duration_s() <= horizon_s;
+      if (slower_left && hold_out_of_reach(r_, seed_plan)) continue;
       double ratio = kInfeasible;
       swing_allowance_rad_.assign(cables_.size(), 0.0);
       pinned_duration_s_.reset();

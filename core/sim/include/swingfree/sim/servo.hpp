@@ -2,6 +2,8 @@
 // the motor shaft: angles and speeds of the motor, in rad and rad/s.
 #pragma once
 
+#include <vector>
+
 #include "swingfree/sim/crane_model.hpp"
 #include "swingfree/sim/rate_profile.hpp"
 
@@ -55,6 +57,13 @@ bool servo_rest_band(const ServoParams& p, ServoRestBand* band);
 // command: the error a command's end must drain. Motor rad.
 double servo_end_position_error_rad(const ServoParams& p, const RateProfile& joint_rate_cmd,
                                     double start_error_rad);
+
+// The same servo's position error at each of times_s (non-decreasing, from 0), the command zero
+// after its end: with the command at rest the joint moves by what the error loses. Motor rad.
+std::vector<double> servo_position_errors_rad(const ServoParams& p,
+                                              const RateProfile& joint_rate_cmd,
+                                              double start_error_rad,
+                                              const std::vector<double>& times_s);
 
 // Steady joint speed with the amplifier saturated, Km*(Vmax + Vb - Vdz)/N (positive direction)
 // or Km*(Vmin + Vb + Vdz)/N (negative direction); in joint rad/s.
