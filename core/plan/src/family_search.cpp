@@ -142,7 +142,7 @@ struct FlightRecord {
 // servo's linear range no command drains the integral path's error faster than its slow mode
 // (docs/optimizer.md, "What the servo model allows"), and the solve's small changes of the
 // commanded distance and levels do not change that; slower coasts wind up less error.
-constexpr double kUnreachableCreep = 2.0;
+constexpr double kUnreachableCreep = 1.25;
 
 // The joint travel (rad) between t0_s and t1_s, both after the command's end, from the axis'
 // servo integrated alone (servo_position_errors_rad).
