@@ -88,5 +88,24 @@ TEST(Integrator, DefaultStepErrorOnPaperManeuverIsBelowFiveMillidegrees) {
   }
 }
 
+// The payload's step on the servos' motion: at 10 ms and at 5 ms the servos take the same 2.5 ms
+// sub-steps, so the two runs differ only by the payload's step. The servo's fast pole shapes the
+// joints' acceleration within a step; without the shift that gives the payload step the joints'
+// exact rate change and travel (physics.md, "Integration") the two parted by 4.2e-3 deg here;
+// with it, 6.0e-6 deg.
+TEST(Integrator, ThePayloadStepFeelsTheServosKicksWhereTheyHappen) {
+  const JointCommands c = test::paper_table6_servo_commands();
+  const StartConfiguration start = test::paper_start();
+  const CraneModel model = paper_servo_model();
+  ASSERT_GE(servo_stable_step_s(model), 0.0025);
+  const double duration_s = default_duration_s(model, c, start);
+  const double error_deg = rad_to_deg(max_swing_difference_rad(
+      run_with_step(model, c, start, duration_s, 0.01),
+      run_with_step(model, c, start, duration_s, 0.005)));
+  std::printf("payload step 10 ms against 5 ms, servo sub-steps 2.5 ms: max swing difference "
+              "%.3e deg\n", error_deg);
+  EXPECT_LE(error_deg, 1e-5);
+}
+
 }  // namespace
 }  // namespace swingfree

@@ -236,6 +236,36 @@ TEST(Servo, EndErrorOfTheServoAloneMatchesTheFullSimulation) {
   }
 }
 
+// After the command's end the joint moves by what the servo's error loses: the servo alone's
+// errors at two later times against the full simulation's joint travel between them, on a long
+// slew whose error ends beyond the dead-zone band and creeps out on the slow integral path.
+TEST(Servo, CreepAfterTheCommandIsWhatTheServoAlonesErrorLoses) {
+  const CraneModel model = paper_servo_model();
+  const ServoParams& p = model.actuators.servo[kSlew];
+  const double speed = 0.97 * servo_saturated_joint_speed(p, true);
+  const double coast_end_s = std::round(100.0 * deg_to_rad(120.0) / speed) / 100.0;
+  const double tf_s = coast_end_s + 0.05;
+  JointCommands cmd;
+  cmd.axis[kSlew] = RateProfile({0.0, 0.05, coast_end_s, tf_s}, {0.0, speed, speed, 0.0});
+  const double t1_s = tf_s + 2.0, t2_s = tf_s + 8.0;
+  const RunLog log = run(model, cmd, kStart, t2_s);
+  const auto joint_at = [&](double t_s) {
+    return log.samples[static_cast<std::size_t>(std::lround(100.0 * t_s))].joint[kSlew];
+  };
+  double start_error = 0.0;
+  ASSERT_TRUE(servo_rest_position_error(p, &start_error));
+  const std::vector<double> e =
+      servo_position_errors_rad(p, cmd.axis[kSlew], start_error, {tf_s, t1_s, t2_s});
+  // The first time is the command's end: the same integration as servo_end_position_error_rad.
+  EXPECT_EQ(e[0], servo_end_position_error_rad(p, cmd.axis[kSlew], start_error));
+  const double simulated_creep = joint_at(t2_s) - joint_at(t1_s);
+  const double estimated_creep = (e[1] - e[2]) / p.gear_ratio;
+  std::printf("slew +120 deg: creep from tf + 2 s to tf + 8 s %.6f deg (servo alone %.6f)\n",
+              rad_to_deg(simulated_creep), rad_to_deg(estimated_creep));
+  EXPECT_GT(rad_to_deg(simulated_creep), 0.1);  // a creep that the hold would see
+  EXPECT_NEAR(estimated_creep, simulated_creep, 1e-3 * simulated_creep);
+}
+
 // Zero commands from a rest start: the servos hold their bias and the payload hangs still (with
 // wind, at its tilted rest direction), to round-off.
 TEST(Servo, EquilibriumStartDoesNotMove) {
