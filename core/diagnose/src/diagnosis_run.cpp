@@ -241,11 +241,10 @@ std::array<double, kAxisCount> joint_floor_rms_si(const MeasuredRun& run) {
 }
 
 double stable_step_s(const CraneModel& model) {
-  // simulate() sub-steps the servos within servo_stable_step_s, but not below a sixteenth of the
-  // payload's step: a faster servo gets a payload step that keeps its sub-step unfloored.
-  constexpr double kSubStepsAtTheFloor = 16.0;
+  // simulate() sub-steps the servos within servo_stable_step_s, but not below kMinServoStepShare
+  // of the payload's step: a faster servo gets a payload step that keeps its sub-step unfloored.
   return std::min(SimulationOptions{}.max_step_s,
-                  kSubStepsAtTheFloor * servo_stable_step_s(model));
+                  servo_stable_step_s(model) / kMinServoStepShare);
 }
 
 }  // namespace swingfree

@@ -196,10 +196,10 @@ class FamilySolve {
     for (std::size_t i = 0; i < std::size(kSpeedFractions); ++i) {
       const double fraction = kSpeedFractions[i];
       std::vector<double> x = family_.seed(fraction);
-      const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
-      const bool slower_left =
-          i + 1 < std::size(kSpeedFractions) && seed_plan.duration_s() <= horizon_s;
-      if (slower_left && hold_out_of_reach(r_, seed_plan)) continue;
+      if (i + 1 < std::size(kSpeedFractions) && r_.saturation == Saturation::avoid) {
+        const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
+        if (seed_plan.duration_s() <= horizon_s && hold_out_of_reach(r_, seed_plan)) continue;
+      }
       double ratio = kInfeasible;
       swing_allowance_rad_.assign(cables_.size(), 0.0);
       pinned_duration_s_.reset();

@@ -43,9 +43,6 @@ struct Layout {
 
 using SwingVector = std::array<double, 4>;
 
-// The shortest step a run takes, as a share of the caller's step bound (SimulationOptions).
-constexpr double kMinStepShare = 1.0 / 16.0;
-
 // What one axis needs during a run, resolved once at its start.
 struct AxisDrive {
   bool servo{false};
@@ -296,13 +293,13 @@ class Integration final : public detail::ResumableRun {
               double max_step_s)
       : dyn_(model, start), sample_hz_(sample_hz) {
     // The payload steps at most max_step_s, dividing the sample interval. The servo loops are
-    // sub-stepped within their stable step, but not below kMinStepShare of the caller's bound: a
-    // model that needs less (a motor of microseconds) diverges, as its run then says, rather
-    // than taking unbounded time.
+    // sub-stepped within their stable step, but not below kMinServoStepShare of the caller's
+    // bound: a model that needs less (a motor of microseconds) diverges, as its run then says,
+    // rather than taking unbounded time.
     const double sample_dt = 1.0 / sample_hz;
     h_payload_ = sample_dt / std::ceil(sample_dt / max_step_s - 1e-9);
     h_servo_ = std::max(std::min(h_payload_, servo_stable_step_s(model)),
-                        kMinStepShare * max_step_s);
+                        kMinServoStepShare * max_step_s);
     const SwingState rest = rest_swing(model.geometry, model.effects, start.slew_rad);
     x_[kSwingBase] = rest.tangential_rad + model.effects.initial_swing_tangential_rad;
     x_[kSwingBase + 1] = rest.radial_rad + model.effects.initial_swing_radial_rad;

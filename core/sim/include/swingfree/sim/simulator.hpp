@@ -35,6 +35,10 @@ struct SimulationOptions {
 // sign (Km F / width). simulate() never steps longer, down to a sixteenth of its step bound.
 double servo_stable_step_s(const CraneModel& model);
 
+// The shortest servo sub-step a run takes, as a share of its payload step bound
+// (SimulationOptions::max_step_s).
+inline constexpr double kMinServoStepShare = 1.0 / 16.0;
+
 // One output sample. Joint values: slew and luff in rad, cable length in m (rates per s).
 struct Sample {
   double t_s{0.0};
