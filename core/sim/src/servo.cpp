@@ -76,4 +76,14 @@ double servo_saturated_joint_speed(const ServoParams& p, bool positive_direction
   return p.km_rad_per_V_s * v / p.gear_ratio;
 }
 
+ServoSlowMode servo_slow_mode(const ServoParams& p) {
+  const double km = p.km_rad_per_V_s;
+  if (p.ki_V_per_rad == 0.0) return {};
+  // The slow root of tau s^2 + b s + c, written so that it does not cancel for small tau.
+  const double b = 1.0 + p.kp_V_s_per_rad * km;
+  const double c = p.ki_V_per_rad * km;
+  const double discriminant = std::max(0.0, b * b - 4.0 * p.tau_s * c);
+  return {2.0 * c / (b + std::sqrt(discriminant)), (1.0 - km * p.kf_V_s_per_rad) / c};
+}
+
 }  // namespace swingfree

@@ -1,7 +1,7 @@
 // The joint servos of the seed paper (eqs 4-10, Table 2, motor side with gear ratio N): saturated
 // speeds, the slew dead-zone's positioning error and rest band, the linear-range response
-// against the closed-loop solution, the quasi-static end error against the full servo, and an
-// equilibrium start that does not move.
+// against the closed-loop solution, the quasi-static end error against the full servo, the slow
+// position mode's lag and decay, and an equilibrium start that does not move.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +264,40 @@ TEST(Servo, CreepAfterTheCommandIsWhatTheServoAlonesErrorLoses) {
               rad_to_deg(simulated_creep), rad_to_deg(estimated_creep));
   EXPECT_GT(rad_to_deg(simulated_creep), 0.1);  // a creep that the hold would see
   EXPECT_NEAR(estimated_creep, simulated_creep, 1e-3 * simulated_creep);
+}
+
+// The linear range's slow mode (servo_slow_mode) against the servo integrated alone: a steady
+// command at half the saturated speed, long against the mode's time constant, leaves the error
+// at the band's edge plus lag times rate; after the command the error decays onto that edge at
+// the mode's rate. Slew (dead-zone band, 0.088 1/s) and luff (bias point, 0.93 1/s).
+TEST(Servo, SlowModeSetsTheLagOfASteadyCommandAndItsDecay) {
+  const CraneModel model = paper_servo_model();
+  for (int axis : {kSlew, kLuff}) {
+    const ServoParams& p = model.actuators.servo[axis];
+    const ServoSlowMode mode = servo_slow_mode(p);
+    ServoRestBand band;
+    double start_error = 0.0;
+    ASSERT_TRUE(servo_rest_band(p, &band));
+    ASSERT_TRUE(servo_rest_position_error(p, &start_error));
+    const double rate = 0.5 * servo_saturated_joint_speed(p, true);
+    const double tf_s = 20.0 / mode.rate_per_s;  // e^-20 of the start transient left
+    const RateProfile cmd({0.0, tf_s, tf_s}, {rate, rate, 0.0});
+    const double t1_s = tf_s + 0.5 / mode.rate_per_s, t2_s = tf_s + 1.5 / mode.rate_per_s;
+    const std::vector<double> e =
+        servo_position_errors_rad(p, cmd, start_error, {tf_s - 1.0, t1_s, t2_s});
+    const double lag = e[0] - band.hi_rad;  // motor rad
+    std::printf("%s: slow mode %.4f 1/s, lag %.4f s; steady error beyond the band %.4f deg "
+                "(lag * rate %.4f deg), joint units\n",
+                axis_name(static_cast<Axis>(axis)), mode.rate_per_s, mode.lag_s,
+                rad_to_deg(lag) / p.gear_ratio, rad_to_deg(mode.lag_s * rate));
+    EXPECT_NEAR(lag, mode.lag_s * rate * p.gear_ratio, 1e-6 * lag);
+    const double decay_per_s =
+        std::log((e[1] - band.hi_rad) / (e[2] - band.hi_rad)) / (t2_s - t1_s);
+    EXPECT_NEAR(decay_per_s, mode.rate_per_s, 1e-3 * mode.rate_per_s);
+  }
+  ServoParams no_integral = model.actuators.servo[kSlew];
+  no_integral.ki_V_per_rad = 0.0;
+  EXPECT_EQ(servo_slow_mode(no_integral).rate_per_s, 0.0);
 }
 
 // Zero commands from a rest start: the servos hold their bias and the payload hangs still (with

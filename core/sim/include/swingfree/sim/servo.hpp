@@ -69,4 +69,15 @@ std::vector<double> servo_position_errors_rad(const ServoParams& p,
 // or Km*(Vmin + Vb + Vdz)/N (negative direction); in joint rad/s.
 double servo_saturated_joint_speed(const ServoParams& p, bool positive_direction);
 
+// The linear range's slow position mode (docs/physics.md, "Linear range"): its rate, the slow
+// root of tau*s^2 + (1 + kp*Km)*s + ki*Km, about ki*Km/(1 + kp*Km) (1/s; the slew's 0.088), and
+// the lag (1 - Km*kf)/(Km*ki) (s) by which a steady command rate puts the position error beyond
+// its rest band's edge (error = lag * rate). Without saturation nothing drains that error faster
+// than the mode. Zero rate for ki = 0.
+struct ServoSlowMode {
+  double rate_per_s{0.0};
+  double lag_s{0.0};
+};
+ServoSlowMode servo_slow_mode(const ServoParams& p);
+
 }  // namespace swingfree
