@@ -10,7 +10,8 @@
 //
 //   workspace_sweep [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis; one line
 //                                             per maneuver on stderr; SWEEP_ONLY=KIND, e.g.
-//                                             "slew only", optimizes that kind alone)
+//                                             "slew only", optimizes that kind alone,
+//                                             SWEEP_SATURATION=avoid or allowed that mode)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -164,9 +165,11 @@ int main(int argc, char** argv) {
                          "bang_coast_bang]]]\n");
     return 2;
   }
-  // SWEEP_ONLY=NAME optimizes only the maneuvers of the kind NAME (the others are drawn and
-  // skipped, so each maneuver is the one the whole sweep has).
+  // SWEEP_ONLY=NAME optimizes only the maneuvers of the kind NAME, SWEEP_SATURATION=MODE only
+  // those of that saturation mode (the others are drawn and skipped, so each maneuver is the
+  // one the whole sweep has).
   const char* only = std::getenv("SWEEP_ONLY");
+  const char* only_saturation = std::getenv("SWEEP_SATURATION");
   const char* engine = std::getenv("SWEEP_ENGINE");
   const bool on_engine = engine != nullptr && std::string(engine) == "1";
   int flown = 0, met_there = 0;
@@ -179,6 +182,10 @@ int main(int argc, char** argv) {
     const Saturation saturation = (i / kKinds) % 4 == 3 ? Saturation::avoid : Saturation::allowed;
     ManeuverRequest r = draw(kind, saturation, rng);
     if (only != nullptr && std::string(only) != kKindNames[kind]) continue;
+    if (only_saturation != nullptr &&
+        std::string(only_saturation) != (saturation == Saturation::avoid ? "avoid" : "allowed")) {
+      continue;
+    }
     r.basis = basis;
     const std::clock_t c0 = std::clock();
     const ManeuverResult res = optimize(r);

@@ -91,21 +91,20 @@ case $scenario in
     ;;
 
   infeasible)
-    # A 180 deg slew within the servo's linear range: the slew servo cannot hold its joint
-    # within 0.1 deg in time (its integral path winds up beyond the dead-zone band, and only
-    # saturating drain spikes could drain it). Exit code 3 names the missed tolerance and the
-    # result is still written, saying so.
-    echo '{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1},
-           "options": {"saturation": "avoid"}}' >req.json
+    # The paper's case within 3.0 s: above its kinematic bound (40 deg at 13.5 deg/s, 2.96 s),
+    # below the shortest plan that meets the tolerances (3.45 s). Exit code 3 names the missed
+    # bound and the result, the shortest plan found, is still written, saying so.
+    echo '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1},
+           "options": {"max_duration": 3.0}}' >req.json
     rc=0
     "$swingfree" optimize --request req.json --out out.json 2>stderr.txt || rc=$?
     [[ $rc -eq 3 ]] || fail "exit code $rc for an infeasible plan (want 3); stderr: $(cat stderr.txt)"
-    grep -q 'tolerance missed: held_joint_error.slew' stderr.txt || fail "no violation: $(cat stderr.txt)"
+    grep -q 'tolerance missed: duration: .* > max_duration 3.000 s' stderr.txt ||
+      fail "no violation: $(cat stderr.txt)"
     [[ $(jq '.solver.feasible' out.json) == false ]] || fail "result says feasible"
-    jq -e '.solver.violations | map(startswith("held_joint_error.slew")) | any' out.json >/dev/null ||
-      fail "result lists no slew violation"
-    jq -e '.metrics.model.held_joint_error.slew_deg > 0.1' out.json >/dev/null ||
-      fail "metrics do not show the held slew error"
+    jq -e '.solver.violations | map(startswith("duration")) | any' out.json >/dev/null ||
+      fail "result lists no duration violation"
+    jq -e '.duration_s > 3.0' out.json >/dev/null || fail "the plan written is not the one found"
     ;;
 
   bad_request)

@@ -152,10 +152,10 @@ scenario_diagnosis_job() {
   [[ "$(field .error.path)" == "runs[0].csv"* ]] || fail "bad run path: $(body)"
 }
 
-# min_time with default options over HTTP: a short move is feasible and its job says so; a 180 deg
-# slew within the servo's linear range (whose servo cannot hold the joint in time without
-# saturating drain spikes) is answered like any result, cached, and its job record says it
-# missed the tolerances and which.
+# min_time with default options over HTTP: a short move is feasible and its job says so; the
+# same move within 3.0 s (above its kinematic bound, below the shortest plan that meets the
+# tolerances) is answered like any result, cached, and its job record says it missed the
+# bound and which.
 scenario_min_time_feasibility() {
   start_server --workers 2
   expect_status "$(submit '{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}}')" 202 "submit paper case"
@@ -169,15 +169,15 @@ scenario_min_time_feasibility() {
          .result.request.options.max_duration == null and .result.axes.slew.basis == "piecewise_linear" and .result.duration_s <= 3.8' \
     "$WORK/body" > /dev/null || fail "paper case result: $(jq -c '.result | {duration_s, duration_yardstick_s, solver}' "$WORK/body")"
 
-  local long='{"start": {"slew": 0, "luff": 50, "hoist": 1}, "end": {"slew": 180, "luff": 50, "hoist": 1}, "options": {"saturation": "avoid"}}'
-  expect_status "$(submit "$long")" 202 "submit long slew"
+  local tight='{"start": {"slew": 0, "luff": 65, "hoist": 1}, "end": {"slew": 40, "luff": 35, "hoist": 1}, "options": {"max_duration": 3.0}}'
+  expect_status "$(submit "$tight")" 202 "submit paper case within 3 s"
   id=$(field .id)
   wait_job_state "$id" done 120
-  [[ "$(field .feasible)" == false ]] || fail "long slew job says feasible: $(body)"
-  jq -e '.violations | map(startswith("held_joint_error.slew")) | any' "$WORK/body" > /dev/null ||
-    fail "long slew job names no slew violation: $(body)"
-  expect_status "$(submit "$long")" 200 "long slew from the cache"
-  [[ "$(field .result.solver.feasible)" == false ]] || fail "cached long slew result"
+  [[ "$(field .feasible)" == false ]] || fail "paper case within 3 s job says feasible: $(body)"
+  jq -e '.violations | map(startswith("duration")) | any' "$WORK/body" > /dev/null ||
+    fail "paper case within 3 s job names no duration violation: $(body)"
+  expect_status "$(submit "$tight")" 200 "paper case within 3 s from the cache"
+  [[ "$(field .result.solver.feasible)" == false ]] || fail "cached paper case within 3 s result"
 }
 
 "scenario_$SCENARIO"

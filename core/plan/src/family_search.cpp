@@ -10,12 +10,12 @@
 
 #include <Eigen/Dense>  // IWYU pragma: keep
 
+#include "slow_mode_hold.hpp"
 #include "swingfree/plan/metrics.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/plan_evaluation.hpp"
 #include "swingfree/sim/forkable_run.hpp"
 #include "swingfree/sim/payload.hpp"
-#include "swingfree/sim/servo.hpp"
 
 namespace swingfree::detail {
 
@@ -137,49 +137,14 @@ struct FlightRecord {
   std::vector<FlightCheckpoint> checkpoints;  // at samples 0, kCheckpointSamples, ...
 };
 
-// Under `saturation: avoid` a coast is not solved where its seed leaves a joint creeping across
-// the hold window by more than kUnreachableCreep tolerances each way of its middle: within the
-// servo's linear range no command drains the integral path's error faster than its slow mode
-// (docs/optimizer.md, "What the servo model allows"), and the solve's small changes of the
-// commanded distance and levels do not change that; slower coasts wind up less error.
-constexpr double kUnreachableCreep = 1.25;
-
-// The joint travel (rad) between t0_s and t1_s, both after the command's end, from the axis'
-// servo integrated alone (servo_position_errors_rad).
-double creep_between_rad(const ServoParams& p, const RateProfile& command, double t0_s,
-                         double t1_s) {
-  double start_error = 0.0;
-  if (!servo_rest_position_error(p, &start_error)) return 0.0;
-  const std::vector<double> e = servo_position_errors_rad(
-      p, command, start_error, {std::min(t0_s, t1_s), std::max(t0_s, t1_s)});
-  return std::abs(e[0] - e[1]) / p.gear_ratio;
-}
-
-bool hold_out_of_reach(const ManeuverRequest& r, const ManeuverPlan& seed_plan) {
-  if (r.saturation != Saturation::avoid || r.model.actuators.model != ActuatorModel::servo) {
-    return false;
-  }
-  const JointCommands commands = seed_plan.commands();
-  const double tf = seed_plan.duration_s();
-  const double hold_from_s =
-      tf + pendulum_period_s(r.model.geometry, std::max(r.start.cable_m, r.end.cable_m));
-  const double window_end_s =
-      tf + kResidualWindowPeriods * pendulum_period_s(r.model.geometry, r.end.cable_m);
-  for (Axis a : {Axis::slew, Axis::luff}) {
-    const RateProfile& command = commands.axis[static_cast<int>(a)];
-    if (command.empty()) continue;
-    const double creep_rad =
-        creep_between_rad(r.model.actuators.of(a), command, hold_from_s, window_end_s);
-    if (0.5 * creep_rad > kUnreachableCreep * r.position_tolerance_rad) return true;
-  }
-  return false;
-}
-
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
-              double good_enough_s, const std::function<bool()>& count_evaluation)
-      : r_(r), family_(family), exhaustive_(exhaustive), good_enough_s_(good_enough_s),
+              bool wait_for_slow_mode, double good_enough_s,
+              const std::function<bool()>& count_evaluation)
+      : r_(r), family_(family), exhaustive_(exhaustive),
+        waits_(wait_for_slow_mode && r.model.actuators.model == ActuatorModel::servo),
+        good_enough_s_(good_enough_s),
         count_(count_evaluation),
         cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {}
 
@@ -193,13 +158,11 @@ class FamilySolve {
     // one without max_duration, so that the bound cannot change the search).
     const double horizon_s = own_time_horizon_s(r_);
     int stalled = 0;  // slower coasts in a row that brought no progress
-    for (std::size_t i = 0; i < std::size(kSpeedFractions); ++i) {
-      const double fraction = kSpeedFractions[i];
+    const std::vector<Coast> coasts = coasts_to_try(horizon_s);
+    for (std::size_t i = 0; i < coasts.size(); ++i) {
+      const double fraction = coasts[i].fraction;
       std::vector<double> x = family_.seed(fraction);
-      if (i + 1 < std::size(kSpeedFractions) && r_.saturation == Saturation::avoid) {
-        const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
-        if (seed_plan.duration_s() <= horizon_s && hold_out_of_reach(r_, seed_plan)) continue;
-      }
+      x[family_.hold_index(x)] += coasts[i].hold_s;
       double ratio = kInfeasible;
       swing_allowance_rad_.assign(cables_.size(), 0.0);
       pinned_duration_s_.reset();
@@ -234,7 +197,7 @@ class FamilySolve {
         out.stop_reason = buf;
         return out;
       }
-      if (plan.duration_s() > horizon_s) break;  // slower coasts only take longer
+      if (plan.duration_s() > horizon_s) break;  // later coasts only take longer
       if (!exhaustive_ && stalled >= kStalledCoasts) break;
     }
     if (out.stop_reason.empty()) {
@@ -245,6 +208,43 @@ class FamilySolve {
 
  private:
   static constexpr double kInfeasible = 1e9;
+
+  // A coast speed and the hold its seed gets.
+  struct Coast {
+    double fraction{1.0};
+    double hold_s{0.0};
+  };
+
+  // The coasts in the order they are tried: the speeds fastest first, without holds, except
+  // where the search waits for the slow mode: there seeds may need holds (slow_mode_hold()) and
+  // a faster coast leaves more error to drain, so the seeds' durations, hold included, set the
+  // order (ties fastest first), and a coast whose joints no hold within the horizon stops is
+  // left out (unless every one is: the search returns a plan, feasible or not).
+  std::vector<Coast> coasts_to_try(double horizon_s) {
+    std::vector<Coast> out;
+    if (!waits_) {
+      for (double fraction : kSpeedFractions) out.push_back({fraction, 0.0});
+      return out;
+    }
+    const double tolerance = r_.position_tolerance_rad;
+    std::vector<std::pair<double, Coast>> by_duration;
+    for (double fraction : kSpeedFractions) {
+      const std::vector<double> x = family_.seed(fraction);
+      const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
+      const SlowModeHold h = slow_mode_hold(r_, seed_plan, horizon_s);
+      if (h.creep_rad <= kHopelessCreep * tolerance) {
+        by_duration.push_back({seed_plan.duration_s(), {fraction, 0.0}});
+      }
+      if (h.creep_rad > kHeldCreep * tolerance && h.hold_s) {
+        by_duration.push_back({seed_plan.duration_s() + *h.hold_s, {fraction, *h.hold_s}});
+      }
+    }
+    std::stable_sort(by_duration.begin(), by_duration.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& entry : by_duration) out.push_back(entry.second);
+    if (out.empty()) out.push_back({kSpeedFractions[std::size(kSpeedFractions) - 1], 0.0});
+    return out;
+  }
 
   // Flies a plan on one design cable; records its checkpoints into `record`, or continues from
   // those of `base` where the plan first differs from base's.
@@ -573,6 +573,7 @@ class FamilySolve {
   const ManeuverRequest& r_;
   const SolveFamily& family_;
   bool exhaustive_;
+  bool waits_;  // coasts may get holds that wait for the servos' slow mode
   double good_enough_s_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
@@ -585,9 +586,11 @@ class FamilySolve {
 }  // namespace
 
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, double good_enough_s,
+                                    bool exhaustive, bool wait_for_slow_mode,
+                                    double good_enough_s,
                                     const std::function<bool()>& count_evaluation) {
-  return FamilySolve(r, family, exhaustive, good_enough_s, count_evaluation).run();
+  return FamilySolve(r, family, exhaustive, wait_for_slow_mode, good_enough_s, count_evaluation)
+      .run();
 }
 
 }  // namespace swingfree::detail

@@ -2,7 +2,9 @@
 // seed solved with the nonlinear crane in the loop so that the residual swing vanishes and each
 // joint holds its target (a damped Gauss-Newton solve on swing samples after tf, the joints'
 // mid-hold error and creep), then shortened by a continuation on the duration. The first coast
-// speed that meets the tolerances wins. Method: docs/optimizer.md.
+// speed that meets the tolerances wins; where the search waits for the servos' slow mode
+// (slow_mode_hold.hpp) coasts also come with a hold, ordered by their seeds' durations.
+// Method: docs/optimizer.md.
 #pragma once
 
 #include <functional>
@@ -20,11 +22,15 @@ struct FamilySearchOutcome {
 };
 
 // exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
-// ones stop once they bring no progress. A feasible plan no longer than good_enough_s spares the
-// family's other seeds at its coast speed. count_evaluation is called before every simulation
-// of a plan; false stops the search (cancellation or an exhausted budget).
+// ones stop once they bring no progress. wait_for_slow_mode: on the servo model, coasts whose
+// joints would creep across the hold window are also tried with a hold after the move (under
+// `saturation: avoid`, where nothing else drains the servos' error, and for a family without
+// drain spikes). A feasible plan no longer than good_enough_s spares the family's other seeds at
+// its coast speed. count_evaluation is called before every simulation of a plan; false stops
+// the search (cancellation or an exhausted budget).
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, double good_enough_s,
+                                    bool exhaustive, bool wait_for_slow_mode,
+                                    double good_enough_s,
                                     const std::function<bool()>& count_evaluation);
 
 }  // namespace swingfree::detail

@@ -168,6 +168,28 @@ double own_time_horizon_s(const ManeuverRequest& r) {
   return time_horizon_s(unbounded);
 }
 
+// A servo axis ends its move with the lag of its speed in its position error
+// (servo_slow_mode()), which without saturating drain spikes only the slow mode drains (under
+// Saturation::avoid always, under allowed in the plan that waits where spikes miss): the time
+// that takes to bring the lag left after the move within the position tolerance, on the slowest
+// such axis.
+double slow_mode_drain_s(const ManeuverRequest& r) {
+  if (r.model.actuators.model != ActuatorModel::servo) return 0.0;
+  double drain = 0.0;
+  for (Axis a : {Axis::slew, Axis::luff}) {
+    const double d = requested_distance(r, a);
+    const ServoSlowMode mode = servo_slow_mode(r.model.actuators.of(a));
+    if (d == 0.0 || mode.rate_per_s <= 0.0) continue;
+    const double speed = yardstick_speed(r, a, d);
+    const double lag =
+        std::abs(mode.lag_s) * speed * -std::expm1(-mode.rate_per_s * std::abs(d) / speed);
+    if (lag > r.position_tolerance_rad) {
+      drain = std::max(drain, std::log(lag / r.position_tolerance_rad) / mode.rate_per_s);
+    }
+  }
+  return drain;
+}
+
 double time_horizon_s(const ManeuverRequest& r) {
   if (r.max_duration_s) return *r.max_duration_s;
   const double kinematic = kinematic_lower_bound_s(r);
@@ -176,7 +198,8 @@ double time_horizon_s(const ManeuverRequest& r) {
     const double d = requested_distance(r, a);
     if (d != 0.0) travel = std::max(travel, std::abs(d) / saturated_speed(r.model, a, d));
   }
-  const double horizon = std::min(travel + 6.0 * longest_period_s(r), kMaxTimeHorizon_s);
+  const double horizon =
+      std::min(travel + 6.0 * longest_period_s(r) + slow_mode_drain_s(r), kMaxTimeHorizon_s);
   return std::max(horizon, kinematic);
 }
 

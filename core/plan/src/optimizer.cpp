@@ -423,10 +423,21 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
                                                     Basis basis, bool last,
                                                     double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
+  const bool avoid = r.saturation == Saturation::avoid;
   if (basis == Basis::shaped_step) {
-    return detail::family_min_time(r, detail::ShapedFamily(r), last, good_enough_s, count);
+    return detail::family_min_time(r, detail::ShapedFamily(r), last, avoid, good_enough_s, count);
   }
-  return detail::family_min_time(r, detail::PulseFamily(r), last, good_enough_s, count);
+  return detail::family_min_time(r, detail::PulseFamily(r), last, avoid, good_enough_s, count);
+}
+
+// Where the drain spikes of every family miss under `saturation: allowed` (their kicks against
+// the stop's swing, on the longest slews), the shaped steps without spikes, waiting at zero
+// command for the servos' slow mode: a long plan, not the shortest, but one that holds.
+detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverRequest& r,
+                                               double good_enough_s) {
+  const auto count = [&search] { return search.count_evaluation(); };
+  return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true, true,
+                                 good_enough_s, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
@@ -463,6 +474,17 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
       best_basis = basis;
     }
     if (best->feasible && best->plan.duration_s() <= good_enough_s) break;
+  }
+  const bool shaped = std::find(bases.begin(), bases.end(), Basis::shaped_step) != bases.end();
+  if (best && !best->feasible && shaped && r.saturation == Saturation::allowed &&
+      r.model.actuators.model == ActuatorModel::servo && !search.cancelled() &&
+      !search.budget_spent()) {
+    detail::FamilySearchOutcome out = wait_for_slow_mode(search, r, good_enough_s);
+    tried += ", shaped_step waiting for the servos' slow mode";
+    if (out.feasible || out.worst_ratio < best->worst_ratio) {
+      best = std::move(out);
+      best_basis = Basis::shaped_step;
+    }
   }
   if (!best) {
     info->stop_reason = "cancelled or evaluation budget reached";

@@ -29,6 +29,7 @@ class PulseFamily final : public SolveFamily {
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
   // The last pulse's end plus the hold (drain spikes follow it on the sample grid).
   double pinned_duration_s(const std::vector<double>& x, double fraction) const override;
+  std::size_t hold_index(const std::vector<double>& x) const override { return x.size() - 1; }
   double unknown_scale(std::size_t j) const override;
   bool starts_at_upper_bound(std::size_t) const override { return false; }
   std::vector<double> pulls(const std::vector<double>& x) const override;

@@ -24,12 +24,13 @@ constexpr double kMinSpeedFraction = 0.3;
 
 }  // namespace
 
-ShapedFamily::ShapedFamily(const ManeuverRequest& r)
+ShapedFamily::ShapedFamily(const ManeuverRequest& r, bool drain)
     : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)),
       drains_(r) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
+  if (!drain) return;
   // The axes that drain: those whose fastest seed needs it; slower coasts keep the unknown.
   const std::vector<double> fastest = seed_steps(1.0);
   for (std::size_t k = 0; k < active_.size(); ++k) {
@@ -163,6 +164,10 @@ double ShapedFamily::pinned_duration_s(const std::vector<double>& x, double frac
     end_s = std::max(end_s, step_of(x.data() + kPerAxis * k, active_[k], fraction).tf_s());
   }
   return end_s + std::clamp(x[kPerAxis * active_.size()], 0.0, horizon_s_);
+}
+
+std::size_t ShapedFamily::hold_index(const std::vector<double>&) const {
+  return kPerAxis * active_.size();
 }
 
 double ShapedFamily::unknown_scale(std::size_t j) const {

@@ -15,12 +15,14 @@ namespace swingfree::detail {
 
 class ShapedFamily final : public SolveFamily {
  public:
-  explicit ShapedFamily(const ManeuverRequest& r);
+  // drain false: no axis gets drain spikes (the plan that waits for the servos' slow mode).
+  explicit ShapedFamily(const ManeuverRequest& r, bool drain = true);
   const char* name() const override { return "shaped steps"; }
   std::vector<double> seed(double fraction) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
   // The latest shaped step's end plus the hold (drain spikes follow it on the sample grid).
   double pinned_duration_s(const std::vector<double>& x, double fraction) const override;
+  std::size_t hold_index(const std::vector<double>& x) const override;
   double unknown_scale(std::size_t j) const override;
   bool starts_at_upper_bound(std::size_t j) const override;
   std::vector<double> pulls(const std::vector<double>& x) const override;

@@ -47,6 +47,8 @@ class SolveFamily {
   // duration steps where it ends on the command sample grid (rate histories, drain spikes), and
   // a pin that steps gives the solve no slope to follow.
   virtual double pinned_duration_s(const std::vector<double>& x, double fraction) const = 0;
+  // The unknown that holds the command at zero after the last axis' end, s.
+  virtual std::size_t hold_index(const std::vector<double>& x) const = 0;
   // The size of a meaningful change of unknown j (the solve works in these units).
   virtual double unknown_scale(std::size_t j) const = 0;
   // Whether unknown j starts at its upper bound (finite differences then look down).

@@ -3,12 +3,14 @@
 // modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
 // maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
-// straight line's optimum; and a long slew under saturation: avoid, whose servo cannot be drained
-// and so cannot hold the joint in time, is reported as infeasible, naming the tolerance it misses.
+// straight line's optimum; and long slews whose servo only its slow mode drains (under
+// saturation: avoid, and the longest alone under allowed where the drain spikes miss) wait for it
+// and then hold the joint.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -149,25 +151,79 @@ TEST(Workspace, ASlewAloneLuffsOutAndBackToEndWithinY2) {
   }
 }
 
-TEST(Workspace, ALongSlewUnderAvoidCannotBeHeldInTimeAndSaysSo) {
+// A plan with every axis' command ending where it last moves, and how long the latest one waited
+// at zero command before tf.
+struct WithoutWait {
+  ManeuverPlan plan;
+  double wait_s{0.0};
+};
+
+WithoutWait without_final_wait(const ManeuverPlan& plan) {
+  WithoutWait out{plan, 0.0};
+  double moving_end_s = 0.0;
+  for (int a = 0; a < kAxisCount; ++a) {
+    if (!plan.axis[a].active) continue;
+    const RateProfile command = plan.axis[a].to_rate_profile();
+    const std::vector<double>& t = command.knot_times_s();
+    const std::vector<double>& v = command.knot_rates();
+    std::size_t last = 0;  // the first knot of the final run of zero rates
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k] != 0.0) last = k + 1;
+    }
+    out.plan.axis[a].basis = Basis::piecewise_linear;
+    out.plan.axis[a].knots = RateProfile(std::vector<double>(t.begin(), t.begin() + last + 1),
+                                         std::vector<double>(v.begin(), v.begin() + last + 1));
+    moving_end_s = std::max(moving_end_s, t[last]);
+  }
+  out.wait_s = plan.duration_s() - moving_end_s;
+  return out;
+}
+
+// A plan that waits for the servos' slow mode: feasible when flown again, and the wait is what
+// holds the slew (without it the joint creeps across the hold window beyond its tolerance).
+void expect_held_by_its_wait(const ManeuverRequest& r, const ManeuverResult& res) {
+  ASSERT_TRUE(res.solver.feasible);
+  EXPECT_LE(res.duration_s, time_horizon_s(r));
+  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
+  ASSERT_TRUE(m.completed);
+  EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
+  EXPECT_LE(m.held_joint_error[0], r.position_tolerance_rad);
+  EXPECT_LE(std::abs(m.final_joint_error[0]), r.position_tolerance_rad);
+  const WithoutWait rushed = without_final_wait(res.plan);
+  std::printf("%s: %.2f s, of which %.2f s waiting (yardstick %.2f s)\n",
+              res.solver.stop_reason.c_str(), res.duration_s, rushed.wait_s,
+              duration_yardstick_s(r));
+  const ManeuverMetrics rushed_m = evaluate_plan(r, rushed.plan, r.model);
+  ASSERT_TRUE(rushed_m.completed);
+  EXPECT_GT(rushed_m.held_joint_error[0], r.position_tolerance_rad);
+}
+
+TEST(Workspace, ALongSlewUnderAvoidWaitsForTheSlowModeAndThenHolds) {
   // Slew 0 -> 180 deg within the linear range: the slew servo's speed loop follows at 0.972 of
   // the command, so its integral path winds up ~3 deg, beyond the 1.36 deg its dead-zone holds,
-  // and only the amplifier's saturation (drain spikes, not allowed here) drains it faster than
-  // the slow position mode (0.088 1/s) does: the joint creeps for tens of seconds
-  // (docs/optimizer.md, "What the servo model allows").
+  // and without the amplifier's saturation (drain spikes, not allowed here) only the slow
+  // position mode (0.088 1/s) drains it: the plan ends with a wait at zero command while the
+  // joint creeps onto its target (docs/optimizer.md, "What the servo model allows").
   ManeuverRequest r;
   r.saturation = Saturation::avoid;
   r.start = {0.0, deg_to_rad(50.0), 1.0};
   r.end = {deg_to_rad(180.0), deg_to_rad(50.0), 1.0};
   const ManeuverResult res = optimize(r);
-  EXPECT_FALSE(res.solver.feasible);
-  bool names_slew_hold = false;
-  for (const std::string& v : res.solver.violations) {
-    names_slew_hold = names_slew_hold || v.rfind("held_joint_error.slew", 0) == 0;
-  }
-  EXPECT_TRUE(names_slew_hold);
-  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
-  EXPECT_GT(m.held_joint_error[0], r.position_tolerance_rad);
+  expect_held_by_its_wait(r, res);
+  const double limit = speed_limit(r, Axis::slew, requested_distance(r, Axis::slew));
+  EXPECT_LE(evaluate_plan(r, res.plan, r.model).peak_command_rate[0], limit * (1.0 + 1e-12));
+}
+
+// Under `saturation: allowed` the longest slews alone, whose drain spikes miss at every coast of
+// both families (sweep seed 2, the 175 deg slew on 0.71 m: the spikes' kicks fight the stop's
+// swing), are met by the shaped steps that wait for the slow mode instead.
+TEST(Workspace, TheLongestSlewAloneWaitsWhereItsDrainSpikesMiss) {
+  const ManeuverRequest r =
+      request({{147.76358222394788, 59.780779733842792, 0.71303655816716849},
+               {-26.887346406172099, 59.780779733842792, 0.71303655816716849}, kAllowed});
+  const ManeuverResult res = optimize(r);
+  SCOPED_TRACE(res.solver.global_algorithm);
+  expect_held_by_its_wait(r, res);
 }
 
 }  // namespace

@@ -138,8 +138,10 @@ double longest_period_s(const ManeuverRequest& r);
 double duration_yardstick_s(const ManeuverRequest& r);
 
 // The bound on every tf: max_duration when given, else the slowest axis at its speed limit plus
-// six longest periods (room for the servos' creep), at most kMaxTimeHorizon_s (and never below
-// the kinematic bound).
+// six longest periods (room for the servos' creep) and, on the servo model, the time the servos'
+// slow position mode takes to drain the error a move at that speed leaves (under
+// Saturation::avoid nothing else may drain it: docs/optimizer.md), at most kMaxTimeHorizon_s
+// (and never below the kinematic bound).
 double time_horizon_s(const ManeuverRequest& r);
 // The time horizon the request would have without max_duration: what searches that must not
 // depend on the bound (so that a larger bound never gives a longer plan) stay within.
