@@ -140,10 +140,11 @@ struct FlightRecord {
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
-              bool wait_for_slow_mode, double good_enough_s,
+              SlowMode slow_mode, double good_enough_s,
               const std::function<bool()>& count_evaluation)
       : r_(r), family_(family), exhaustive_(exhaustive),
-        waits_(wait_for_slow_mode && r.model.actuators.model == ActuatorModel::servo),
+        slow_mode_(r.model.actuators.model == ActuatorModel::servo ? slow_mode
+                                                                   : SlowMode::ignore),
         good_enough_s_(good_enough_s),
         count_(count_evaluation),
         cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {}
@@ -215,14 +216,14 @@ class FamilySolve {
     double hold_s{0.0};
   };
 
-  // The coasts in the order they are tried: the speeds fastest first, without holds, except
-  // where the search waits for the slow mode: there seeds may need holds (slow_mode_hold()) and
-  // a faster coast leaves more error to drain, so the seeds' durations, hold included, set the
-  // order (ties fastest first), and a coast whose joints no hold within the horizon stops is
-  // left out (unless every one is: the search returns a plan, feasible or not).
+  // The coasts in the order they are tried: the speeds fastest first, without holds, unless the
+  // slow mode is heeded (SlowMode): then a coast whose joints would creep beyond kHopelessCreep
+  // is left out unless it gets a hold (slow_mode_hold()), the seeds' durations, hold included,
+  // set the order (a faster coast leaves more error to drain; ties fastest first), and the
+  // slowest coast stays where every one is left out (the search returns a plan, feasible or not).
   std::vector<Coast> coasts_to_try(double horizon_s) {
     std::vector<Coast> out;
-    if (!waits_) {
+    if (slow_mode_ == SlowMode::ignore) {
       for (double fraction : kSpeedFractions) out.push_back({fraction, 0.0});
       return out;
     }
@@ -235,7 +236,7 @@ class FamilySolve {
       if (h.creep_rad <= kHopelessCreep * tolerance) {
         by_duration.push_back({seed_plan.duration_s(), {fraction, 0.0}});
       }
-      if (h.creep_rad > kHeldCreep * tolerance && h.hold_s) {
+      if (slow_mode_ == SlowMode::wait && h.creep_rad > kHeldCreep * tolerance && h.hold_s) {
         by_duration.push_back({seed_plan.duration_s() + *h.hold_s, {fraction, *h.hold_s}});
       }
     }
@@ -573,7 +574,7 @@ class FamilySolve {
   const ManeuverRequest& r_;
   const SolveFamily& family_;
   bool exhaustive_;
-  bool waits_;  // coasts may get holds that wait for the servos' slow mode
+  SlowMode slow_mode_;
   double good_enough_s_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
@@ -586,11 +587,9 @@ class FamilySolve {
 }  // namespace
 
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, bool wait_for_slow_mode,
-                                    double good_enough_s,
+                                    bool exhaustive, SlowMode slow_mode, double good_enough_s,
                                     const std::function<bool()>& count_evaluation) {
-  return FamilySolve(r, family, exhaustive, wait_for_slow_mode, good_enough_s, count_evaluation)
-      .run();
+  return FamilySolve(r, family, exhaustive, slow_mode, good_enough_s, count_evaluation).run();
 }
 
 }  // namespace swingfree::detail

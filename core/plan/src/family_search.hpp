@@ -21,16 +21,20 @@ struct FamilySearchOutcome {
   std::string stop_reason;
 };
 
-// exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
-// ones stop once they bring no progress. wait_for_slow_mode: on the servo model, coasts whose
-// joints would creep across the hold window are also tried with a hold after the move (under
+// How a search treats the servos' slow mode on the servo model (slow_mode_hold.hpp): `ignore`
+// where drain spikes drain the error; `skip` leaves out the coasts whose joints would creep
+// across the hold window beyond kHopelessCreep (a later family waits for them); `wait` also
+// tries coasts with the hold they need, in the order of their seeds' durations (under
 // `saturation: avoid`, where nothing else drains the servos' error, and for a family without
-// drain spikes). A feasible plan no longer than good_enough_s spares the family's other seeds at
-// its coast speed. count_evaluation is called before every simulation of a plan; false stops
-// the search (cancellation or an exhausted budget).
+// drain spikes).
+enum class SlowMode { ignore, skip, wait };
+
+// exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
+// ones stop once they bring no progress. A feasible plan no longer than good_enough_s spares the
+// family's other seeds at its coast speed. count_evaluation is called before every simulation
+// of a plan; false stops the search (cancellation or an exhausted budget).
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, bool wait_for_slow_mode,
-                                    double good_enough_s,
+                                    bool exhaustive, SlowMode slow_mode, double good_enough_s,
                                     const std::function<bool()>& count_evaluation);
 
 }  // namespace swingfree::detail

@@ -423,11 +423,18 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
                                                     Basis basis, bool last,
                                                     double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
+  // Under `saturation: avoid` the shaped steps wait for the servos' slow mode where a move needs
+  // it; the pulses leave such coasts to them (over the workspace sweep the shaped steps' waiting
+  // plan was the shorter in every case).
   const bool avoid = r.saturation == Saturation::avoid;
   if (basis == Basis::shaped_step) {
-    return detail::family_min_time(r, detail::ShapedFamily(r), last, avoid, good_enough_s, count);
+    return detail::family_min_time(r, detail::ShapedFamily(r), last,
+                                   avoid ? detail::SlowMode::wait : detail::SlowMode::ignore,
+                                   good_enough_s, count);
   }
-  return detail::family_min_time(r, detail::PulseFamily(r), last, avoid, good_enough_s, count);
+  return detail::family_min_time(r, detail::PulseFamily(r), last,
+                                 avoid ? detail::SlowMode::skip : detail::SlowMode::ignore,
+                                 good_enough_s, count);
 }
 
 // Where the drain spikes of every family miss under `saturation: allowed` (their kicks against
@@ -436,8 +443,8 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
 detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverRequest& r,
                                                double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
-  return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true, true,
-                                 good_enough_s, count);
+  return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true,
+                                 detail::SlowMode::wait, good_enough_s, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
