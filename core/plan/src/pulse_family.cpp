@@ -160,7 +160,15 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
     AxisSeed& seed = seeds[i];
     seed.drain = drains_.seed(a, [&](double commanded) {
       std::vector<double> t, v;
-      for (const Pulse& p : runs_for(commanded)) append_pulse(p, rate, ramp_s_, &t, &v);
+      // In order, ramps apart, as decode() lays them: runs closer than a ramp (narrow ones
+      // become triangles two ramps wide) would otherwise leave the knots unsorted.
+      double earliest_s = ramp_s_;
+      for (Pulse p : runs_for(commanded)) {
+        p.start_s = std::max(p.start_s, earliest_s);
+        p.end_s = std::max(p.end_s, p.start_s);
+        append_pulse(p, rate, ramp_s_, &t, &v);
+        earliest_s = t.back() + ramp_s_;
+      }
       return RateProfile(t, v);
     });
     seed.commanded =
