@@ -232,7 +232,9 @@ class FamilySolve {
     for (double fraction : kSpeedFractions) {
       const std::vector<double> x = family_.seed(fraction);
       const ManeuverPlan seed_plan = family_.plan_at(x, fraction);
-      const SlowModeHold h = slow_mode_hold(r_, seed_plan, horizon_s);
+      // `skip` needs only the creep without a hold: no hold grows beyond the seed's end.
+      const SlowModeHold h = slow_mode_hold(
+          r_, seed_plan, slow_mode_ == SlowMode::wait ? horizon_s : seed_plan.duration_s());
       if (h.creep_rad <= kHopelessCreep * tolerance) {
         by_duration.push_back({seed_plan.duration_s(), {fraction, 0.0}});
       }

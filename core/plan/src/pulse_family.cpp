@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "swingfree/plan/plan_encoding.hpp"
@@ -43,6 +44,17 @@ void append_pulse(const Pulse& p, double rate, double ramp_s, std::vector<double
     t->insert(t->end(), {centre - ramp_s, centre, centre + ramp_s});
     v->insert(v->end(), {0.0, rate * width / ramp_s, 0.0});
   }
+}
+
+// Appends p after the knots so far, in order and ramps apart, so that no start or end can reorder
+// them: it starts no earlier than *earliest_s and, like its end, no later than latest_s (unless
+// *earliest_s already is); *earliest_s then moves a ramp past its last knot.
+void append_pulse_in_order(Pulse p, double rate, double ramp_s, double latest_s,
+                           double* earliest_s, std::vector<double>* t, std::vector<double>* v) {
+  p.start_s = std::clamp(p.start_s, *earliest_s, std::max(*earliest_s, latest_s));
+  p.end_s = std::clamp(p.end_s, p.start_s, std::max(p.start_s, latest_s));
+  append_pulse(p, rate, ramp_s, t, v);
+  *earliest_s = t->back() + ramp_s;
 }
 
 }  // namespace
@@ -160,14 +172,12 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
     AxisSeed& seed = seeds[i];
     seed.drain = drains_.seed(a, [&](double commanded) {
       std::vector<double> t, v;
-      // In order, ramps apart, as decode() lays them: runs closer than a ramp (narrow ones
-      // become triangles two ramps wide) would otherwise leave the knots unsorted.
+      // In order, as decode() lays them: runs closer than a ramp (narrow ones become triangles
+      // two ramps wide) would otherwise leave the knots unsorted.
       double earliest_s = ramp_s_;
-      for (Pulse p : runs_for(commanded)) {
-        p.start_s = std::max(p.start_s, earliest_s);
-        p.end_s = std::max(p.end_s, p.start_s);
-        append_pulse(p, rate, ramp_s_, &t, &v);
-        earliest_s = t.back() + ramp_s_;
+      for (const Pulse& p : runs_for(commanded)) {
+        append_pulse_in_order(p, rate, ramp_s_, std::numeric_limits<double>::infinity(),
+                              &earliest_s, &t, &v);
       }
       return RateProfile(t, v);
     });
@@ -256,10 +266,7 @@ ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
       const double rate = fraction * setup.speed_limit *
                           (entry.excursion ? (p % 2 == 0 ? 1.0 : -1.0)
                                            : std::copysign(1.0, setup.requested));
-      Pulse pulse{std::clamp(x[j], earliest_s, std::max(earliest_s, horizon_s_)), 0.0};
-      pulse.end_s = std::clamp(x[j + 1], pulse.start_s, std::max(pulse.start_s, horizon_s_));
-      append_pulse(pulse, rate, ramp_s_, &t, &v);
-      earliest_s = t.back() + ramp_s_;
+      append_pulse_in_order({x[j], x[j + 1]}, rate, ramp_s_, horizon_s_, &earliest_s, &t, &v);
     }
     last_pulse_end_s = std::max(last_pulse_end_s, t.back());
     if (entry.drain) {
