@@ -11,10 +11,6 @@ namespace swingfree::detail {
 
 namespace {
 
-// The spike's commanded speed, in saturated joint speeds: the spike moves the position error by
-// about (1 - 1/kDrainOverspeed) of its area and the joint by the rest. Its ramps take one
-// command sample.
-constexpr double kDrainOverspeed = 20.0;
 // Corrections of the seeded area on the servo alone.
 constexpr int kSeedPasses = 3;
 
@@ -46,11 +42,15 @@ std::optional<DrainSeed> DrainSpikes::seed(
   if (end_error >= band.lo_rad - tolerance && end_error <= band.hi_rad + tolerance) {
     return std::nullopt;
   }
-  // The area from the spikes' nominal efficiency, then corrected on the servo with the spikes:
-  // the level after the first spike winds the error up again, and the motor's own lag takes
-  // part of each spike.
-  const double efficiency = 1.0 - 1.0 / kDrainOverspeed;
-  double area = (target - end_error) / p.gear_ratio / efficiency;
+  // The area from the spikes' nominal efficiency (each saturates the amplifier for about one
+  // command sample, in which the joint runs at its saturated speed instead of draining), then
+  // corrected on the servo with the spikes: the level after the first spike winds the error up
+  // again, and the motor's own lag takes part of each spike.
+  const double drain = (target - end_error) / p.gear_ratio;
+  const double joint_per_spike =
+      std::abs(servo_saturated_joint_speed(p, drain > 0.0)) / r_.sample_hz;
+  const double efficiency = std::max(0.5, 1.0 - 2.0 * joint_per_spike / std::abs(drain));
+  double area = drain / efficiency;
   for (int pass = 0; pass < kSeedPasses; ++pass) {
     const RateProfile plain = command_for(requested + kept - area);
     std::vector<double> t = plain.knot_times_s(), v = plain.knot_rates();
@@ -76,24 +76,19 @@ void DrainSpikes::add(Axis a, double first_area, double end_area, std::vector<do
   const auto on_grid = [&](double at) { return std::ceil(at / sample_s - 1e-9) * sample_s; };
   const double end_s = t->back();
   const double half_period_s = 0.5 * pendulum_period_s(r_.model.geometry, r_.end.cable_m);
-  add_spike(a, end_area, on_grid(end_s), t, v);
-  add_spike(a, first_area, on_grid(std::max(0.0, end_s - half_period_s)), t, v);
+  add_spike(end_area, on_grid(end_s), t, v);
+  add_spike(first_area, on_grid(std::max(0.0, end_s - half_period_s)), t, v);
 }
 
-// A spike of signed area `area` at kDrainOverspeed times the saturated speed (a triangle when
-// smaller), ramps and plateau of whole command samples, from start_s; added to the knots: their
-// union, the rates summed.
-void DrainSpikes::add_spike(Axis a, double area, double start_s, std::vector<double>* t,
+// A spike of signed area `area`: a triangle two command samples wide from start_s, its peak in
+// proportion to the area, added to the knots (their union, the rates summed). Its shape does not
+// change with its area, so neither do the time the amplifier saturates and the kick the joint
+// gets change by jumps as a solve varies the area (a plateau of whole samples did).
+void DrainSpikes::add_spike(double area, double start_s, std::vector<double>* t,
                             std::vector<double>* v) const {
-  const double peak =
-      kDrainOverspeed * std::abs(servo_saturated_joint_speed(r_.model.actuators.of(a), area > 0.0));
-  const double ramp_s = 1.0 / r_.sample_hz;
-  const double samples = std::ceil(std::max(0.0, std::abs(area) / peak - ramp_s) / ramp_s);
-  const double plateau_s = samples * ramp_s;
-  const double level = area / (plateau_s + ramp_s);
-  const RateProfile spike({start_s, start_s + ramp_s, start_s + ramp_s + plateau_s,
-                           start_s + 2.0 * ramp_s + plateau_s},
-                          {0.0, level, level, 0.0});
+  const double sample_s = 1.0 / r_.sample_hz;
+  const RateProfile spike({start_s, start_s + sample_s, start_s + 2.0 * sample_s},
+                          {0.0, area / sample_s, 0.0});
   const RateProfile command(*t, *v);
   std::vector<double> times = *t;
   times.insert(times.end(), spike.knot_times_s().begin(), spike.knot_times_s().end());

@@ -3,7 +3,7 @@
 // in: the slew's integral path, ki*Km/(1 + kp*Km) = 0.088 1/s, would creep the joint for tens
 // of seconds after the command ends. A brief command far beyond the saturated speed, opposite to
 // that error, saturates the amplifier: the motor runs at its saturated speed while the command
-// runs ahead, so the error drains in a few command samples while the joint moves only a little.
+// runs ahead, so the error drains within two command samples while the joint moves a little.
 // That little is a kick to the payload; the drain is therefore split into two spikes half a
 // pendulum period apart, whose kicks cancel on the linear pendulum (as the two impulses of a
 // zero-vibration shaper do): one half a period before the axis' command ends, one after it. Their
@@ -42,7 +42,7 @@ class DrainSpikes {
            std::vector<double>* v) const;
 
  private:
-  void add_spike(Axis a, double area, double start_s, std::vector<double>* t,
+  void add_spike(double area, double start_s, std::vector<double>* t,
                  std::vector<double>* v) const;
 
   const ManeuverRequest& r_;

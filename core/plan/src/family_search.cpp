@@ -536,8 +536,12 @@ class FamilySolve {
               std::abs(family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) <=
                   0.5 * kDurationResolution_s);
     };
+    // A pinned solve starts next to a plan and counts every trial. An unpinned one counts its
+    // accepted steps and its Jacobians, not the retries on a fresh Jacobian with more damping:
+    // far from a solution (a long slew's drain spikes) its first steps overshoot, and each retry
+    // costs one flight where a Jacobian costs one per unknown.
     const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;
-    for (int it = 0; it < iterations && !done(); ++it) {
+    for (int it = 0; it < iterations && !done();) {
       if (!fresh && J.size() == 0) {
         if (!jacobian(x, fraction, r, flown, &J)) return false;
         fresh = true;
@@ -563,11 +567,14 @@ class FamilySolve {
         *best_ratio = trial_ratio;
         damping = std::max(damping * 0.3, 1e-7);
         fresh = false;
+        ++it;
       } else if (!fresh) {
         J.resize(0, 0);  // a stale Jacobian misled the step: recompute it here
+        ++it;
       } else {
         damping *= 10.0;
         if (damping > 1e6) break;
+        if (pinned_duration_s_) ++it;
       }
     }
     return true;

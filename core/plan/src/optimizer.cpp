@@ -382,7 +382,8 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
   search.set_time_limit(time_horizon_s(r));
   const std::vector<Candidate> starts = rank_start_points(search, r, settings);
   const int chains = std::max(1, settings.min_time_chains);
-  const int tried = std::min<int>(settings.polished_starts * chains, static_cast<int>(starts.size()));
+  const int tried =
+      std::min<int>(settings.polished_starts * chains, static_cast<int>(starts.size()));
   Candidate best;
   double best_duration = 0.0;
   int chains_run = 0;
@@ -438,8 +439,9 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
 }
 
 // Where the drain spikes of every family miss under `saturation: allowed` (their kicks against
-// the stop's swing, on the longest slews), the shaped steps without spikes, waiting at zero
-// command for the servos' slow mode: a long plan, not the shortest, but one that holds.
+// the stop's swing; no maneuver of the workspace sweep's draws since the spikes became
+// triangles), the shaped steps without spikes, waiting at zero command for the servos' slow
+// mode: a long plan, not the shortest, but one that holds.
 detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverRequest& r,
                                                double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };

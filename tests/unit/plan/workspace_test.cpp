@@ -3,9 +3,9 @@
 // modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
 // maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
-// straight line's optimum; and long slews whose servo only its slow mode drains (under
-// saturation: avoid, and the longest alone under allowed where the drain spikes miss) wait for it
-// and then hold the joint.
+// straight line's optimum; long slews whose servo only its slow mode drains (under
+// saturation: avoid) wait for it and then hold the joint, and under allowed the longest slew
+// alone drains it with spikes instead.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +16,8 @@
 
 #include "swingfree/plan/optimizer.hpp"
 #include "swingfree/plan/plan_evaluation.hpp"
+#include "swingfree/sim/payload.hpp"
+#include "swingfree/sim/servo.hpp"
 
 namespace swingfree {
 namespace {
@@ -214,16 +216,32 @@ TEST(Workspace, ALongSlewUnderAvoidWaitsForTheSlowModeAndThenHolds) {
   EXPECT_LE(evaluate_plan(r, res.plan, r.model).peak_command_rate[0], limit * (1.0 + 1e-12));
 }
 
-// Under `saturation: allowed` the longest slews alone, whose drain spikes miss at every coast of
-// both families (sweep seed 2, the 175 deg slew on 0.71 m: the spikes' kicks fight the stop's
-// swing), are met by the shaped steps that wait for the slow mode instead.
-TEST(Workspace, TheLongestSlewAloneWaitsWhereItsDrainSpikesMiss) {
+// Under `saturation: allowed` the longest slews alone drain their servo's error with spikes
+// instead of waiting for the slow mode (sweep seed 2, the 175 deg slew on 0.71 m). The spikes'
+// kicks must cancel the stop's swing; with spikes whose plateau grew by whole command samples
+// with their area the solve met no coast of either family here and the plan waited 22 s. Checked
+// by flying the plan again: within every tolerance, no wait at its end, the peak command a spike
+// far beyond the saturated speed, and within one period of the yardstick Y.
+TEST(Workspace, TheLongestSlewAloneDrainsItsServoWithSpikesInsteadOfWaiting) {
   const ManeuverRequest r =
       request({{147.76358222394788, 59.780779733842792, 0.71303655816716849},
                {-26.887346406172099, 59.780779733842792, 0.71303655816716849}, kAllowed});
   const ManeuverResult res = optimize(r);
   SCOPED_TRACE(res.solver.global_algorithm);
-  expect_held_by_its_wait(r, res);
+  ASSERT_TRUE(res.solver.feasible);
+  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
+  ASSERT_TRUE(m.completed);
+  EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
+  EXPECT_LE(m.held_joint_error[0], r.position_tolerance_rad);
+  EXPECT_LE(std::abs(m.final_joint_error[0]), r.position_tolerance_rad);
+  const double wait_s = without_final_wait(res.plan).wait_s;
+  std::printf("%s: %.2f s, %.2f s waiting (yardstick %.2f s)\n", res.solver.stop_reason.c_str(),
+              res.duration_s, wait_s, duration_yardstick_s(r));
+  EXPECT_LT(wait_s, 0.1);
+  const double saturated = servo_saturated_joint_speed(r.model.actuators.of(Axis::slew), false);
+  EXPECT_GT(m.peak_command_rate[0], 5.0 * std::abs(saturated));
+  const double period = pendulum_period_s(r.model.geometry, r.start.cable_m);
+  EXPECT_LE(res.duration_s, duration_yardstick_s(r) + period);
 }
 
 }  // namespace
