@@ -36,9 +36,10 @@ done
 SHARDS=4
 SLEWS=(10 20 30 40 50)
 LUFFS=(30 40 50 60)
-# Two option sets; each maneuver is about 0.35 s of simulation work, so a task's share of
-# about 10 takes a few seconds: long enough to be cancelled midway.
-OPTIONS=('{"simulated_duration":700}' '{"max_duration":4,"simulated_duration":700}')
+# Two option sets; each maneuver simulates 10,000 s (a quarter of a second of work or so, by the
+# machine: 700 s had become 25 ms, too short to catch a task midway), so a task's share of about
+# 10 takes a few seconds: long enough to be cancelled midway.
+OPTIONS=('{"simulated_duration":10000}' '{"max_duration":4,"simulated_duration":10000}')
 GRID_SIZE=$((${#SLEWS[@]} * ${#LUFFS[@]} * ${#OPTIONS[@]}))
 
 write_grid() {

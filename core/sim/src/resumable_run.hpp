@@ -11,6 +11,11 @@
 
 namespace swingfree::detail {
 
+// How long before a step its integration looks back at the commands: where a servo's command
+// asked for more than its saturated speed within it, the servos are sub-stepped finer
+// (simulator.cpp, kSaturatingRefinement).
+inline constexpr double kSaturationAftermath_s = 0.03;
+
 class ResumableRun {
  public:
   virtual ~ResumableRun() = default;
@@ -21,8 +26,8 @@ class ResumableRun {
   // The sample at the reached time under `commands` (which must cover that time).
   virtual Sample current(const JointCommands& commands) const = 0;
   // Integrates on to sample k_end under `commands`, which must agree with the commands of earlier
-  // calls up to the reached time; delivers the samples after the reached one and before k_end,
-  // and k_end itself if deliver_end.
+  // calls up to the reached time and over kSaturationAftermath_s before it; delivers the samples
+  // after the reached one and before k_end, and k_end itself if deliver_end.
   virtual SimulationStatus step_to(const JointCommands& commands, std::size_t k_end,
                                    bool deliver_end, SampleSink& sink) = 0;
 };

@@ -50,8 +50,10 @@ SimulationStatus SimulationStepper::advance(const std::array<double, kAxisCount>
   const std::size_t k0 = run_->sample_index();
   if (n_samples == 0) return SimulationStatus::completed;
   pieces_.push_back({k0, k0 + n_samples, rates});
-  // Pieces over before the reached time minus the longest delay no step can see any more.
-  const double t_seen = static_cast<double>(k0) / sample_hz_ - max_delay_s_ - 1.0 / sample_hz_;
+  // Pieces over before the reached time minus the longest delay and the integration's look back
+  // no step can see any more.
+  const double t_seen = static_cast<double>(k0) / sample_hz_ - max_delay_s_ -
+                        detail::kSaturationAftermath_s - 1.0 / sample_hz_;
   std::size_t stale = 0;
   while (stale + 1 < pieces_.size() && static_cast<double>(pieces_[stale].k1) / sample_hz_ < t_seen) {
     ++stale;

@@ -78,6 +78,16 @@ Conditioned condition(const AxisEffects& e, double rate, double slope) {
   return c;
 }
 
+// Where a command goes beyond the servo's saturated speed faster than its motor can follow at
+// its saturated acceleration (a drain spike: the amplifier saturates and lets go within
+// milliseconds), the servos are sub-stepped kSaturatingRefinement times finer, up to
+// kSaturationAftermath_s after: at the stable step alone the plans' residual after the spikes
+// came out up to 0.6 % of the swing peak off the converged integration. Slower commands (the
+// paper's coasts beyond the saturated speed) enter and leave saturation with their kinks apart,
+// which cost little; the test is on the command's values and slopes, so a sampled copy of a
+// command is integrated as the command is.
+constexpr int kSaturatingRefinement = 5;
+
 // The joint behind a backlash of width `gap` driven by `drive` (travel, rate, acceleration), with
 // the joint's travel `joint`; fills the joint travel's derivative. The joint is pushed once the
 // drive has crossed the gap; contact is taken up over the last kBacklashContactShare of the gap
@@ -253,6 +263,22 @@ class RunDynamics {
 
   double delay(int a) const { return drive_[a].effects.transport_delay_s; }
 
+  // A servo axis' saturated joint speeds, the negative and the positive direction's, and the
+  // acceleration its motor starts with from rest when the amplifier saturates (the smaller of
+  // the two over the motor's time constant); unbounded without a servo.
+  struct Saturation {
+    double lowest_rate, highest_rate, acceleration;
+  };
+  Saturation saturation(int a) const {
+    const AxisDrive& d = drive_[a];
+    if (!d.servo) return {-HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    const ServoParams& p = d.params;
+    const double per_volt = d.joint_per_motor * p.km_rad_per_V_s;
+    const double lowest = per_volt * (p.v_min_V + p.v_bias_V + p.v_deadzone_V);
+    const double highest = per_volt * (p.v_max_V + p.v_bias_V - p.v_deadzone_V);
+    return {lowest, highest, std::min(-lowest, highest) * d.inverse_tau_per_s};
+  }
+
  private:
   const CraneModel& model_;
   AxisDrive drive_[kAxisCount];
@@ -277,6 +303,35 @@ std::vector<double> command_knots(const JointCommands& commands, const RunDynami
   std::sort(knots.begin(), knots.end());
   knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
   return knots;
+}
+
+// Where a step sub-steps its servos finer (kSaturatingRefinement), as the actuators see the
+// command (its delay applied): each piece of a servo axis' command that goes beyond the axis'
+// saturated speed, steeper than its saturated acceleration, and kSaturationAftermath_s after it
+// (the motor's return to the command). Pieces from `until_s` on are left out, so a command known only up to there (a run in
+// chunks) gives the spans the whole one does.
+struct SaturatingSpan {
+  double from_s, to_s;
+};
+
+std::vector<SaturatingSpan> saturating_spans(const JointCommands& commands, const RunDynamics& dyn,
+                                             double until_s) {
+  std::vector<SaturatingSpan> spans;
+  for (int a = 0; a < kAxisCount; ++a) {
+    const RunDynamics::Saturation limit = dyn.saturation(a);
+    if (!std::isfinite(limit.acceleration)) continue;
+    const std::vector<double>& t = commands.axis[a].knot_times_s();
+    const std::vector<double>& v = commands.axis[a].knot_rates();
+    const double delay = dyn.delay(a);
+    for (std::size_t k = 0; k + 1 < t.size() && t[k] + delay < until_s; ++k) {
+      const bool beyond = std::max(v[k], v[k + 1]) > limit.highest_rate ||
+                          std::min(v[k], v[k + 1]) < limit.lowest_rate;
+      if (beyond && std::abs(v[k + 1] - v[k]) > limit.acceleration * (t[k + 1] - t[k])) {
+        spans.push_back({t[k] + delay, t[k + 1] + delay + detail::kSaturationAftermath_s});
+      }
+    }
+  }
+  return spans;
 }
 
 // The integration of one run, resumable: it holds the state at the sample it has reached and
@@ -331,13 +386,14 @@ class Integration final : public detail::ResumableRun {
     // Step boundaries closer than this to a sample or knot are merged with it.
     const double merge_s = 1e-9;
     const std::vector<double> knots = command_knots(commands, dyn_, t_end);
+    const std::vector<SaturatingSpan> spans = saturating_spans(commands, dyn_, t_end);
     std::size_t next_knot = 0;
     for (std::size_t k = k_ + 1; k <= k_end;) {
       const double t_sample = static_cast<double>(k) / sample_hz_;
       while (next_knot < knots.size() && knots[next_knot] <= t_ + merge_s) ++next_knot;
       const bool knot_first = next_knot < knots.size() && knots[next_knot] < t_sample - merge_s;
       const double t_stop = knot_first ? knots[next_knot] : t_sample;
-      step(commands, t_stop);
+      step(commands, t_stop, spans);
       if (!all_finite(x_)) {
         diverged_ = true;
         return SimulationStatus::diverged;
@@ -359,10 +415,11 @@ class Integration final : public detail::ResumableRun {
   using Axes = typename Layout<kLayout>::Axes;
 
   // Within [t_, t_stop] every axis sees one linear piece of its command. The axes never feel the
-  // payload: they are integrated first, in sub-steps within the servo's stable step, and the
-  // payload then takes classic RK4 steps on the joints' motion at each step's start, midpoint
-  // and end (docs/physics.md, "Integration").
-  void step(const JointCommands& commands, double t_stop) {
+  // payload: they are integrated first, in sub-steps within the servo's stable step (finer where
+  // the step meets a `saturating` span), and the payload then takes classic RK4 steps on the
+  // joints' motion at each step's start, midpoint and end (docs/physics.md, "Integration").
+  void step(const JointCommands& commands, double t_stop,
+            const std::vector<SaturatingSpan>& saturating) {
     const double t_mid = 0.5 * (t_ + t_stop);
     RateSegment seg[kAxisCount];
     for (int a = 0; a < kAxisCount; ++a) seg[a] = dyn_.delayed_segment(commands, a, t_mid);
@@ -370,7 +427,11 @@ class Integration final : public detail::ResumableRun {
         std::max(1, static_cast<int>(std::ceil((t_stop - t_) / h_payload_ - 1e-6)));
     const double h = (t_stop - t_) / n_steps;
     // Sub-steps per half step: the midpoint must be a sub-step boundary.
-    const int n_half = std::max(1, static_cast<int>(std::ceil(0.5 * h / h_servo_ - 1e-6)));
+    const bool refined = std::any_of(saturating.begin(), saturating.end(), [&](const auto& s) {
+      return s.from_s < t_stop && s.to_s > t_;
+    });
+    const int n_half = (refined ? kSaturatingRefinement : 1) *
+                       std::max(1, static_cast<int>(std::ceil(0.5 * h / h_servo_ - 1e-6)));
 
     Axes axes, scratch;
     std::copy(x_.begin(), x_.begin() + kSwingBase, axes.begin());

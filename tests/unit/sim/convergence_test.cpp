@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "sim_test_support.hpp"
 
@@ -105,6 +106,31 @@ TEST(Integrator, ThePayloadStepFeelsTheServosKicksWhereTheyHappen) {
   std::printf("payload step 10 ms against 5 ms, servo sub-steps 2.5 ms: max swing difference "
               "%.3e deg\n", error_deg);
   EXPECT_LE(error_deg, 1e-5);
+}
+
+// A drain spike (docs/optimizer.md, "What the servo model allows"): two command samples far
+// beyond the saturated speed saturate the slew's amplifier and release it within milliseconds,
+// kinks that RK4 at the servo's stable step misplaces; there the servos take finer sub-steps
+// (physics.md, "Integration"). Against a 10x finer reference the default step stays within the
+// smooth case's error.
+TEST(Integrator, ADrainSpikeAtTheDefaultStepIsTheFineStepsRun) {
+  JointCommands c = test::paper_table6_servo_commands();
+  RateProfile& slew = c.axis[static_cast<int>(Axis::slew)];
+  std::vector<double> t = slew.knot_times_s(), rate = slew.knot_rates();
+  const double end_s = t.back();
+  const double peak = -deg_to_rad(300.0);  // 22 saturated speeds, against the motion
+  t.insert(t.end(), {end_s + 0.01, end_s + 0.02});
+  rate.insert(rate.end(), {peak, 0.0});
+  slew = RateProfile(t, rate);
+  const StartConfiguration start = test::paper_start();
+  const CraneModel model = paper_servo_model();
+  const double duration_s = default_duration_s(model, c, start);
+  const double h = SimulationOptions{}.max_step_s;
+  const double error_deg = rad_to_deg(max_swing_difference_rad(
+      run_with_step(model, c, start, duration_s, h),
+      run_with_step(model, c, start, duration_s, h / 10.0)));
+  std::printf("with a drain spike, step %g s: max swing error %.3e deg\n", h, error_deg);
+  EXPECT_LE(error_deg, 0.005);
 }
 
 }  // namespace

@@ -20,12 +20,15 @@ struct Chunk {
   std::array<double, kAxisCount> rate;
 };
 
-// Uneven chunks of changing rates, some a single sample long.
+// Uneven chunks of changing rates, some a single sample long; one at three times the slew's
+// saturated speed, as a drain spike goes (the servos' finer sub-steps after its steep edges span
+// the chunks).
 std::vector<Chunk> driving() {
   const double d = deg_to_rad(1.0);
   return {{10, {4 * d, 0, 0}},       {1, {4 * d, -2 * d, 0.02}}, {37, {6 * d, -3 * d, 0.05}},
-          {5, {0, -3 * d, 0}},       {50, {-2 * d, 0, -0.04}},   {3, {0, 0, 0}},
-          {100, {1 * d, 2 * d, 0}},  {20, {0, 0, 0}}};
+          {5, {0, -3 * d, 0}},       {2, {-40 * d, 0, 0}},       {1, {0, 0, 0}},
+          {1, {0, 0, 0}},            {1, {0, 0, 0}},             {50, {-2 * d, 0, -0.04}},
+          {3, {0, 0, 0}},            {100, {1 * d, 2 * d, 0}},   {20, {0, 0, 0}}};
 }
 
 using test::CollectSamples;
