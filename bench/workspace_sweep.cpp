@@ -40,6 +40,9 @@ enum Kind { kAllAxes, kSlewOnly, kLuffOnly, kHoistOnly, kSmall, kSlewAndLuff, kK
 const char* kKindNames[kKinds] = {"three axes", "slew only", "luff only",
                                   "hoist only", "small (1-3 deg)", "slew + luff"};
 
+// As the request JSON spells it, and SWEEP_SATURATION takes it.
+const char* saturation_name(Saturation s) { return s == Saturation::avoid ? "avoid" : "allowed"; }
+
 struct Outcome {
   Kind kind;
   Saturation saturation;
@@ -183,7 +186,7 @@ int main(int argc, char** argv) {
     ManeuverRequest r = draw(kind, saturation, rng);
     if (only != nullptr && std::string(only) != kKindNames[kind]) continue;
     if (only_saturation != nullptr &&
-        std::string(only_saturation) != (saturation == Saturation::avoid ? "avoid" : "allowed")) {
+        std::string(only_saturation) != saturation_name(saturation)) {
       continue;
     }
     r.basis = basis;
@@ -199,7 +202,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "%3d %-15s %-7s (%7.2f %5.2f %4.2f) -> (%7.2f %5.2f %4.2f): %6.3f s, reference "
                  "%6.3f s (ratio %.3f), Y %6.3f s, Y2 %6.3f s, %s, %d evaluations, %.3f s CPU\n",
-                 i, kKindNames[kind], saturation == Saturation::avoid ? "avoid" : "allowed",
+                 i, kKindNames[kind], saturation_name(saturation),
                  rad_to_deg(r.start.slew_rad), rad_to_deg(r.start.luff_rad), r.start.cable_m,
                  rad_to_deg(r.end.slew_rad), rad_to_deg(r.end.luff_rad), r.end.cable_m,
                  res.duration_s, res.reference_duration_s, to_reference, y, y2,

@@ -263,19 +263,19 @@ class RunDynamics {
 
   double delay(int a) const { return drive_[a].effects.transport_delay_s; }
 
-  // A servo axis' saturated joint speeds, the negative and the positive direction's, and the
-  // acceleration its motor starts with from rest when the amplifier saturates (the smaller of
-  // the two over the motor's time constant); unbounded without a servo.
+  // A servo axis' saturated joint speeds (servo_saturated_joint_speed() in this axis' joint
+  // units), the negative and the positive direction's, and the acceleration its motor starts
+  // with from rest when the amplifier saturates (the smaller speed over the motor's time
+  // constant); unbounded without a servo.
   struct Saturation {
     double lowest_rate, highest_rate, acceleration;
   };
   Saturation saturation(int a) const {
     const AxisDrive& d = drive_[a];
     if (!d.servo) return {-HUGE_VAL, HUGE_VAL, HUGE_VAL};
-    const ServoParams& p = d.params;
-    const double per_volt = d.joint_per_motor * p.km_rad_per_V_s;
-    const double lowest = per_volt * (p.v_min_V + p.v_bias_V + p.v_deadzone_V);
-    const double highest = per_volt * (p.v_max_V + p.v_bias_V - p.v_deadzone_V);
+    const double per_motor_speed = d.joint_per_motor * d.params.gear_ratio;
+    const double lowest = per_motor_speed * servo_saturated_joint_speed(d.params, false);
+    const double highest = per_motor_speed * servo_saturated_joint_speed(d.params, true);
     return {lowest, highest, std::min(-lowest, highest) * d.inverse_tau_per_s};
   }
 
@@ -308,8 +308,8 @@ std::vector<double> command_knots(const JointCommands& commands, const RunDynami
 // Where a step sub-steps its servos finer (kSaturatingRefinement), as the actuators see the
 // command (its delay applied): each piece of a servo axis' command that goes beyond the axis'
 // saturated speed, steeper than its saturated acceleration, and kSaturationAftermath_s after it
-// (the motor's return to the command). Pieces from `until_s` on are left out, so a command known only up to there (a run in
-// chunks) gives the spans the whole one does.
+// (the motor's return to the command). Pieces from `until_s` on are left out, so a command
+// known only up to there (a run in chunks) gives the spans the whole one does.
 struct SaturatingSpan {
   double from_s, to_s;
 };
