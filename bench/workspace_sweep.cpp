@@ -11,7 +11,8 @@
 //   workspace_sweep [COUNT [SEED [BASIS]]]   (defaults 200, 1 and the default basis; one line
 //                                             per maneuver on stderr; SWEEP_ONLY=KIND, e.g.
 //                                             "slew only", optimizes that kind alone,
-//                                             SWEEP_SATURATION=avoid or allowed that mode)
+//                                             SWEEP_SATURATION=avoid or allowed that mode,
+//                                             SWEEP_INDEX=N maneuver N alone)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -170,8 +171,9 @@ int main(int argc, char** argv) {
   }
   // SWEEP_ONLY=NAME optimizes only the maneuvers of the kind NAME, SWEEP_SATURATION=MODE only
   // those of that saturation mode (the others are drawn and skipped, so each maneuver is the
-  // one the whole sweep has).
+  // one the whole sweep has); SWEEP_INDEX=N only maneuver N.
   const char* only = std::getenv("SWEEP_ONLY");
+  const char* only_index = std::getenv("SWEEP_INDEX");
   const char* only_saturation = std::getenv("SWEEP_SATURATION");
   const char* engine = std::getenv("SWEEP_ENGINE");
   const bool on_engine = engine != nullptr && std::string(engine) == "1";
@@ -185,6 +187,7 @@ int main(int argc, char** argv) {
     const Saturation saturation = (i / kKinds) % 4 == 3 ? Saturation::avoid : Saturation::allowed;
     ManeuverRequest r = draw(kind, saturation, rng);
     if (only != nullptr && std::string(only) != kKindNames[kind]) continue;
+    if (only_index != nullptr && std::atoi(only_index) != i) continue;
     if (only_saturation != nullptr &&
         std::string(only_saturation) != saturation_name(saturation)) {
       continue;

@@ -8,7 +8,8 @@
 #
 # Environment: BUILD_DIR (default build-bench); SWEEP_ENGINE=1 also flies every feasible plan on
 # the tests' independent engine and prints how many meet the tolerances there; SWEEP_ONLY=KIND
-# optimizes one kind of maneuver alone, SWEEP_SATURATION=avoid (or allowed) one saturation mode.
+# optimizes one kind of maneuver alone, SWEEP_SATURATION=avoid (or allowed) one saturation mode,
+# SWEEP_INDEX=N maneuver N alone.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
