@@ -43,6 +43,8 @@ constexpr int kConvergingSpan = 4;
 constexpr double kConvergingShare = 0.5;
 // A shortening step starts next to a feasible plan: it ends sooner, failing as a shorter step.
 constexpr int kMaxPinnedIterations = 6;
+// A coast's solves that end beyond the tolerances by at most this worst ratio get one more.
+constexpr double kNearMiss = 2.0;
 // Forward-difference step, in unknown scales.
 constexpr double kDifferenceStep = 0.01;
 // The shortening continuation: first step (in longest periods), resolution, the margin a
@@ -176,14 +178,15 @@ class FamilySolve {
       pinned_duration_s_.reset();
       Eigen::MatrixXd jacobian;
       if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian) ||
-          !solve_other_seeds(fraction, &x, &ratio, &jacobian)) {
+          !solve_other_seeds(fraction, &x, &ratio, &jacobian) ||
+          !solve_again_if_near(fraction, &x, &ratio, &jacobian)) {
         out.stop_reason = "cancelled or evaluation budget reached";
         break;
       }
       const ManeuverPlan plan = family_.plan_at(x, fraction);
       // Slower coasts are worth trying while they bring the plans closer to the tolerances.
       stalled = ratio < kProgress * best_ratio ? 0 : stalled + 1;
-      if (out.plan.duration_s() == 0.0 || ratio < best_ratio) {
+      if (!out.feasible && (out.plan.duration_s() == 0.0 || ratio < best_ratio)) {
         best_ratio = ratio;
         out.worst_ratio = ratio;
         out.plan = plan;
@@ -194,16 +197,25 @@ class FamilySolve {
           out.stop_reason = "cancelled or evaluation budget reached";
           break;
         }
-        out.feasible = true;
-        out.worst_ratio = ratio;
-        out.plan = family_.plan_at(x, fraction);
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "%s at %.0f %% of the speed limit, shortened from %.3f s; worst "
-                      "tolerance ratio %.2f",
-                      family_.name(), 100.0 * fraction, before_s, ratio);
-        out.stop_reason = buf;
-        return out;
+        const ManeuverPlan shortened = family_.plan_at(x, fraction);
+        if (!out.feasible || shortened.duration_s() < out.plan.duration_s()) {
+          out.feasible = true;
+          out.worst_ratio = ratio;
+          out.plan = shortened;
+          char buf[200];
+          std::snprintf(buf, sizeof buf,
+                        "%s at %.0f %% of the speed limit, shortened from %.3f s; worst "
+                        "tolerance ratio %.2f",
+                        family_.name(), 100.0 * fraction, before_s, ratio);
+          out.stop_reason = buf;
+        }
+        // A slower coast is worth a solve only where this plan ended a longest period beyond
+        // that coast's seed: the solve grew the hold to meet the joints' tolerances.
+        if (i + 1 == coasts.size() ||
+            out.plan.duration_s() <= seed_duration_s(coasts[i + 1]) + longest_period_s(r_)) {
+          return out;
+        }
+        continue;
       }
       if (plan.duration_s() > horizon_s) break;  // later coasts only take longer
       if (!exhaustive_ && stalled >= kStalledCoasts) break;
@@ -222,6 +234,12 @@ class FamilySolve {
     double fraction{1.0};
     double hold_s{0.0};
   };
+
+  double seed_duration_s(const Coast& c) const {
+    std::vector<double> x = family_.seed(c.fraction);
+    x[family_.hold_index(x)] += c.hold_s;
+    return family_.plan_at(x, c.fraction).duration_s();
+  }
 
   // The coasts in the order they are tried: the speeds fastest first, without holds, unless the
   // slow mode is heeded (SlowMode): then a coast whose joints would creep beyond kHopelessCreep
@@ -347,6 +365,24 @@ class FamilySolve {
       }
     }
     swing_allowance_rad_ = kept_allowance_rad;
+    return true;
+  }
+
+  // A coast whose solves ended beyond the tolerances by at most kNearMiss is solved once more
+  // from there with a fresh Jacobian (the one carried along led the solve where it could not
+  // leave), kept where it ends closer. False when cancelled or out of budget.
+  bool solve_again_if_near(double fraction, std::vector<double>* x, double* ratio,
+                           Eigen::MatrixXd* jacobian) {
+    if (*ratio <= 1.0 || *ratio > kNearMiss) return true;
+    std::vector<double> again = *x;
+    double again_ratio = kInfeasible;
+    Eigen::MatrixXd again_jacobian;
+    if (!solve(again, fraction, kTargetRatio, &again_ratio, &again_jacobian)) return false;
+    if (again_ratio < *ratio) {
+      *x = std::move(again);
+      *ratio = again_ratio;
+      *jacobian = std::move(again_jacobian);
+    }
     return true;
   }
 

@@ -14,8 +14,9 @@
 namespace swingfree::detail {
 
 // Shortest ramp of a level change, s; at least two command samples, so the sampled history
-// (linear between samples) flies the same profile.
-constexpr double kMinRamp_s = 0.04;
+// (linear between samples) flies the same profile. Each rise and fall costs about a ramp against
+// the speed-limited optimum's instant steps (40 ms left the sweep's median 1.5 % longer).
+constexpr double kMinRamp_s = 0.02;
 
 struct AxisSetup {
   bool active{false};
