@@ -27,6 +27,11 @@ namespace {
 // keeps voltage headroom for its integral path; slower: the joints' position loops leave less
 // creep after tf.
 constexpr double kSpeedFractions[] = {1.0, 0.97, 0.93, 0.88, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3};
+// Under saturation allowed a servo's coasts are tried beyond the limit first: the amplifier then
+// saturates through the coast and the joint runs at its saturated speed at once, where at the
+// limit it falls short of it until the integral path has wound up (on the slew's 0.088 1/s slow
+// mode: the first seconds of a coast run at about 97 %). The drain spikes take the extra windup.
+constexpr double kSaturatedCoast = 1.03;
 // When another family follows, slower coasts stop being tried after kStalledCoasts of them in a
 // row left the worst constraint ratio above kProgress of the best so far: the tolerance they
 // miss does not yield to speed (a small move's residual against the dead-zone, for one).
@@ -241,14 +246,19 @@ class FamilySolve {
     return family_.plan_at(x, c.fraction).duration_s();
   }
 
-  // The coasts in the order they are tried: the speeds fastest first, without holds, unless the
-  // slow mode is heeded (SlowMode): then a coast whose joints would creep beyond kHopelessCreep
+  // The coasts in the order they are tried: the speeds fastest first (a servo's saturated coast
+  // first under saturation allowed), without holds, unless the slow mode is heeded (SlowMode):
+  // then a coast whose joints would creep beyond kHopelessCreep
   // is left out unless it gets a hold (slow_mode_hold()), the seeds' durations, hold included,
   // set the order (a faster coast leaves more error to drain; ties fastest first), and the
   // slowest coast stays where every one is left out (the search returns a plan, feasible or not).
   std::vector<Coast> coasts_to_try(double horizon_s) {
     std::vector<Coast> out;
     if (slow_mode_ == SlowMode::ignore) {
+      if (r_.saturation == Saturation::allowed &&
+          r_.model.actuators.model == ActuatorModel::servo) {
+        out.push_back({kSaturatedCoast, 0.0});
+      }
       for (double fraction : kSpeedFractions) out.push_back({fraction, 0.0});
       return out;
     }

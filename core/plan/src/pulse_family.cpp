@@ -134,7 +134,8 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
   }
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
   const CableRamp cable{r_.start.cable_m, r_.end.cable_m,
-                        hoist.active ? fraction * hoist.speed_limit : 0.0};
+                        hoist.active ? coast_fraction(Axis::hoist, fraction) * hoist.speed_limit
+                                     : 0.0};
   std::array<AxisSeed, kAxisCount>& seeds = axis_seeds_[{fraction, planar_train}];
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
@@ -147,14 +148,15 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
         continue;
       }
     }
-    const double rate = std::copysign(fraction * s.speed_limit, s.requested);
+    const double speed = coast_fraction(a, fraction) * s.speed_limit;
+    const double rate = std::copysign(speed, s.requested);
     // The pulses' runs for a commanded distance.
     const auto runs_for = [&](double commanded) {
-      const double travel_s = std::abs(commanded) / (fraction * s.speed_limit);
+      const double travel_s = std::abs(commanded) / speed;
       std::vector<Pulse> runs;
       const std::optional<std::vector<SlewPulse>> train =
           a == Axis::slew && planar_train
-              ? slew_pulse_train(commanded, fraction * s.speed_limit,
+              ? slew_pulse_train(commanded, speed,
                                  0.5 * (r_.start.cable_m + r_.end.cable_m),
                                  r_.model.geometry.gravity_mps2)
               : std::nullopt;
@@ -263,7 +265,7 @@ ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
     double earliest_s = ramp_s_;
     for (int p = 0; p < entry.pulses; ++p, j += 2) {
       // An excursion raises the boom (the tip moves in), then lowers it.
-      const double rate = fraction * setup.speed_limit *
+      const double rate = coast_fraction(static_cast<Axis>(i), fraction) * setup.speed_limit *
                           (entry.excursion ? (p % 2 == 0 ? 1.0 : -1.0)
                                            : std::copysign(1.0, setup.requested));
       append_pulse_in_order({x[j], x[j + 1]}, rate, ramp_s_, horizon_s_, &earliest_s, &t, &v);

@@ -49,12 +49,13 @@ double ShapedFamily::cable_at(double t_s, double hoist_end_s) const {
 // length the swing has then; commanded distance with the dead-zone shortfall. Then the hold.
 std::vector<double> ShapedFamily::seed_steps(double fraction) const {
   const AxisSetup& hoist = axes_[static_cast<int>(Axis::hoist)];
-  const double hoist_end =
-      hoist.active ? std::abs(hoist.requested) / (fraction * hoist.speed_limit) : 0.0;
+  const double hoist_speed = coast_fraction(Axis::hoist, fraction) * hoist.speed_limit;
+  const double hoist_end = hoist.active ? std::abs(hoist.requested) / hoist_speed : 0.0;
   std::vector<double> x;
   for (int i : active_) {
     const AxisSetup& s = axes_[i];
-    const double travel = std::abs(s.requested) / (fraction * s.speed_limit);
+    const double travel =
+        std::abs(s.requested) / (coast_fraction(static_cast<Axis>(i), fraction) * s.speed_limit);
     const double first = 0.5 * pendulum_period_s(r_.model.geometry, cable_at(0.0, hoist_end));
     const double last =
         0.5 * pendulum_period_s(r_.model.geometry, cable_at(travel + first, hoist_end));
@@ -104,7 +105,8 @@ ShapedStep ShapedFamily::step_of(const double* p, int i, double fraction) const 
   s.distance = p[4];
   const double fit =
       std::abs(s.distance) / (s.first_level * s.first_s + s.last_level * s.last_s + ramp_s_);
-  s.speed = fraction * std::clamp(p[kSpeedSlot], kMinSpeedFraction, 1.0) *
+  s.speed = coast_fraction(static_cast<Axis>(i), fraction) *
+            std::clamp(p[kSpeedSlot], kMinSpeedFraction, 1.0) *
             std::min(axes_[i].speed_limit, fit);
   return s;
 }

@@ -23,6 +23,10 @@ std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r) {
 
 double level_ramp_s(const ManeuverRequest& r) { return std::max(kMinRamp_s, 2.0 / r.sample_hz); }
 
+double coast_fraction(Axis a, double fraction) {
+  return a == Axis::hoist ? std::min(fraction, 1.0) : fraction;
+}
+
 // The corners of a profile fall between samples, and a plan flown with exact corners would not
 // be the one the sampled command history delivers.
 RateProfile on_sample_grid(const RateProfile& exact, double sample_s) {

@@ -30,6 +30,10 @@ struct AxisSetup {
 std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r);
 // The ramp every level change takes: kMinRamp_s, at least two command samples.
 double level_ramp_s(const ManeuverRequest& r);
+// The coast speed fraction axis a flies: beyond 1 (a saturated coast) not on the hoist, which
+// has no drain spikes for the windup: its joint would go on after the command's end, and the
+// plan's duration would no longer bound the motion.
+double coast_fraction(Axis a, double fraction);
 // The profile as its command samples every sample_s fly it (linear between samples, zero from
 // the first sample at or after its end): knots on the sample grid wherever the slope changes.
 RateProfile on_sample_grid(const RateProfile& exact, double sample_s);
