@@ -22,10 +22,10 @@ namespace swingfree::detail {
 namespace {
 
 // Coast speeds tried, as fractions of the speed limit (or of a short move's own speed), fastest
-// first; the first that meets the tolerances wins. The limit itself first: the tests'
-// independent engine flies such coasts within 0.2 % of the peak of the core; below it the servo
-// keeps voltage headroom for its integral path; slower: the joints' position loops leave less
-// creep after tf.
+// first; the first that meets the tolerances wins. The limit itself first (after
+// kSaturatedCoast where that applies): the tests' independent engine flies such coasts within
+// 0.2 % of the peak of the core; below it the servo keeps voltage headroom for its integral
+// path; slower: the joints' position loops leave less creep after tf.
 constexpr double kSpeedFractions[] = {1.0, 0.97, 0.93, 0.88, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3};
 // Under saturation allowed a servo's coasts are tried beyond the limit first: the amplifier then
 // saturates through the coast and the joint runs at its saturated speed at once, where at the
@@ -240,6 +240,7 @@ class FamilySolve {
     double hold_s{0.0};
   };
 
+  // A coast's seed's duration, its hold included.
   double seed_duration_s(const Coast& c) const {
     std::vector<double> x = family_.seed(c.fraction);
     x[family_.hold_index(x)] += c.hold_s;
@@ -248,10 +249,10 @@ class FamilySolve {
 
   // The coasts in the order they are tried: the speeds fastest first (a servo's saturated coast
   // first under saturation allowed), without holds, unless the slow mode is heeded (SlowMode):
-  // then a coast whose joints would creep beyond kHopelessCreep
-  // is left out unless it gets a hold (slow_mode_hold()), the seeds' durations, hold included,
-  // set the order (a faster coast leaves more error to drain; ties fastest first), and the
-  // slowest coast stays where every one is left out (the search returns a plan, feasible or not).
+  // then a coast whose joints would creep beyond kHopelessCreep is left out unless it gets a
+  // hold (slow_mode_hold()), the seeds' durations, hold included, set the order (a faster coast
+  // leaves more error to drain; ties fastest first), and the slowest coast stays where every one
+  // is left out (the search returns a plan, feasible or not).
   std::vector<Coast> coasts_to_try(double horizon_s) {
     std::vector<Coast> out;
     if (slow_mode_ == SlowMode::ignore) {
