@@ -48,8 +48,10 @@ constexpr int kConvergingSpan = 4;
 constexpr double kConvergingShare = 0.5;
 // A shortening step starts next to a feasible plan: it ends sooner, failing as a shorter step.
 constexpr int kMaxPinnedIterations = 6;
-// A coast's solves that end beyond the tolerances by at most this worst ratio get one more.
+// A coast's solves that end beyond the tolerances by at most this worst ratio get one more, from
+// where they ended with the hold grown by kNearMissHold longest periods.
 constexpr double kNearMiss = 2.0;
+constexpr double kNearMissHold = 0.25;
 // Forward-difference step, in unknown scales.
 constexpr double kDifferenceStep = 0.01;
 // The shortening continuation: first step (in longest periods), resolution, the margin a
@@ -381,11 +383,14 @@ class FamilySolve {
 
   // A coast whose solves ended beyond the tolerances by at most kNearMiss is solved once more
   // from there with a fresh Jacobian (the one carried along led the solve where it could not
-  // leave), kept where it ends closer. False when cancelled or out of budget.
+  // leave) and a longer hold: a near miss is often the joints' creep after tf dragging the
+  // payload (the luff's position mode), which the solve does not wait for against the hold's
+  // pull. Kept where it ends closer. False when cancelled or out of budget.
   bool solve_again_if_near(double fraction, std::vector<double>* x, double* ratio,
                            Eigen::MatrixXd* jacobian) {
     if (*ratio <= 1.0 || *ratio > kNearMiss) return true;
     std::vector<double> again = *x;
+    again[family_.hold_index(again)] += kNearMissHold * longest_period_s(r_);
     double again_ratio = kInfeasible;
     Eigen::MatrixXd again_jacobian;
     if (!solve(again, fraction, kTargetRatio, &again_ratio, &again_jacobian)) return false;
