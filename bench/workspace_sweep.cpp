@@ -56,15 +56,6 @@ struct Outcome {
   int evaluations;
 };
 
-// Y2 = max(D + 0.4 T, D / 2 + 0.6 T), D the slowest axis' travel at its speed limit and T the
-// period at the longest cable: a bound a little above the speed-limited optimum, which takes
-// (D + T) / 2 for D <= T and at most D + T / 3.
-double second_yardstick_s(const ManeuverRequest& r) {
-  const double travel = yardstick_travel_s(r);
-  const double period = longest_period_s(r);
-  return std::max(travel + 0.4 * period, 0.5 * travel + 0.6 * period);
-}
-
 // Slew up to +-180 deg, luff 15-80 deg, cable 0.5-1.5 m, both directions of each.
 ManeuverRequest draw(Kind kind, Saturation saturation, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -197,7 +188,7 @@ int main(int argc, char** argv) {
     const ManeuverResult res = optimize(r);
     const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double to_reference = res.duration_s / res.reference_duration_s;
-    const double y2 = second_yardstick_s(r);
+    const double y2 = second_duration_yardstick_s(r);
     const double y = duration_yardstick_s(r);
     outcomes.push_back({kind, saturation, res.solver.feasible, res.duration_s <= y,
                         res.duration_s <= y2, to_reference, res.duration_s / y, cpu_s,

@@ -156,11 +156,12 @@ struct FlightRecord {
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
-              SlowMode slow_mode, double good_enough_s,
+              SlowMode slow_mode, double joint_row_weight, double good_enough_s,
               const std::function<bool()>& count_evaluation)
       : r_(r), family_(family), exhaustive_(exhaustive),
         slow_mode_(r.model.actuators.model == ActuatorModel::servo ? slow_mode
                                                                    : SlowMode::ignore),
+        joint_row_weight_(joint_row_weight),
         good_enough_s_(good_enough_s),
         count_(count_evaluation),
         cables_(design_cable_lengths(r)), axes_(axis_setups(r)) {}
@@ -403,8 +404,8 @@ class FamilySolve {
   }
 
   // Residuals in tolerance units over the design cable lengths (the swing samples after tf over
-  // the allowed residual amplitude, the joints' mid-hold error over their tolerance, and the
-  // pull towards the fastest coast) and the worst constraint ratio of the real metrics. False
+  // the allowed residual amplitude, the joints' mid-hold error and creep over their tolerance
+  // times joint_row_weight_, and the pull towards the shorter plan) and the worst constraint ratio of the real metrics. False
   // when the evaluation was refused. Records the flights' checkpoints (one per design cable)
   // into `record`, or continues those of `base` (fly()).
   bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
@@ -462,8 +463,9 @@ class FamilySolve {
             (f.joint_at_end[i] - f.joint_at_hold[i]) * creep_extrapolation(cables_[c]);
         const double mid = f.joint_at_hold[i] + 0.5 * creep_to_end - target;
         const double creep = 0.5 * creep_to_end;
-        (*residuals)(base + 2 * kSwingSamples + 2 * i) = mid / axes_[i].tolerance;
-        (*residuals)(base + 2 * kSwingSamples + 2 * i + 1) = creep / axes_[i].tolerance;
+        const double scale = joint_row_weight_ / axes_[i].tolerance;
+        (*residuals)(base + 2 * kSwingSamples + 2 * i) = mid * scale;
+        (*residuals)(base + 2 * kSwingSamples + 2 * i + 1) = creep * scale;
       }
       *worst_ratio = std::max(*worst_ratio, constraint_ratio(f.metrics));
     }
@@ -664,6 +666,7 @@ class FamilySolve {
   const SolveFamily& family_;
   bool exhaustive_;
   SlowMode slow_mode_;
+  double joint_row_weight_;
   double good_enough_s_;
   const std::function<bool()>& count_;
   std::vector<double> cables_;
@@ -676,9 +679,12 @@ class FamilySolve {
 }  // namespace
 
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, SlowMode slow_mode, double good_enough_s,
+                                    bool exhaustive, SlowMode slow_mode,
+                                    double joint_row_weight, double good_enough_s,
                                     const std::function<bool()>& count_evaluation) {
-  return FamilySolve(r, family, exhaustive, slow_mode, good_enough_s, count_evaluation).run();
+  return FamilySolve(r, family, exhaustive, slow_mode, joint_row_weight, good_enough_s,
+                     count_evaluation)
+      .run();
 }
 
 }  // namespace swingfree::detail

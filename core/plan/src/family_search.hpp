@@ -29,12 +29,19 @@ struct FamilySearchOutcome {
 // drain spikes).
 enum class SlowMode { ignore, skip, wait };
 
+// joint_row_weight weighs each joint's two residual rows (its mid-hold error and creep, in
+// tolerances) against the swing samples (2 x 16 per design cable, in tolerances). A solution
+// meets every tolerance whatever the weight; the path to it differs: at weight 1 the swing
+// samples outweigh the joints, and a solve that trades the slew's creep against the swing can
+// settle with the creep a little beyond its tolerance, where a heavier weight leads elsewhere.
+//
 // exhaustive: every coast speed is tried (the last family of a request); otherwise the slower
 // ones stop once they bring no progress. A feasible plan no longer than good_enough_s spares the
 // family's other seeds at its coast speed. count_evaluation is called before every simulation
 // of a plan; false stops the search (cancellation or an exhausted budget).
 FamilySearchOutcome family_min_time(const ManeuverRequest& r, const SolveFamily& family,
-                                    bool exhaustive, SlowMode slow_mode, double good_enough_s,
+                                    bool exhaustive, SlowMode slow_mode,
+                                    double joint_row_weight, double good_enough_s,
                                     const std::function<bool()>& count_evaluation);
 
 }  // namespace swingfree::detail

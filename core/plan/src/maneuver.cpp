@@ -162,6 +162,12 @@ double duration_yardstick_s(const ManeuverRequest& r) {
   return std::max(travel + 0.75 * period, 1.25 * period);
 }
 
+double second_duration_yardstick_s(const ManeuverRequest& r) {
+  const double travel = yardstick_travel_s(r);
+  const double period = longest_period_s(r);
+  return std::max(travel + 0.4 * period, 0.5 * travel + 0.6 * period);
+}
+
 double own_time_horizon_s(const ManeuverRequest& r) {
   ManeuverRequest unbounded = r;
   unbounded.max_duration_s.reset();

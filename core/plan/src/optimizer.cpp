@@ -31,9 +31,12 @@ constexpr nlopt_algorithm kLocalAlgorithm = NLOPT_LN_BOBYQA;
 // 4.95 s on the paper case.
 constexpr double kResidualFtolRel = 1e-4;
 constexpr double kMinTimeFtolRel = 1e-6;
-// min_time stops trying further families once a feasible plan is within this factor of the
-// reference duration (the speed-limited optimum), or within the duration yardstick Y.
-constexpr double kCloseToReference = 1.05;
+// Where no min_time family's plan ends within the families' target (the second yardstick Y2, or
+// the reference duration) under `saturation: allowed`, the families are solved again with the
+// joints' residual rows weighted these times against the swing samples (family_search.hpp), in
+// this order until one does: the same tolerances, other paths through the solve. Over the workspace sweep's first two draws each weight brought plans within Y2 that
+// the others missed (docs/optimizer.md, "Solving again on other paths").
+constexpr double kRetryJointRowWeights[] = {2.0, 4.0, 8.0, 0.5};
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
@@ -422,6 +425,7 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
 // One min_time family's solve (family_search.hpp); `last`: no other family follows.
 detail::FamilySearchOutcome minimize_time_in_family(Search& search, const ManeuverRequest& r,
                                                     Basis basis, bool last,
+                                                    double joint_row_weight,
                                                     double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
   // Under `saturation: avoid` the shaped steps wait for the servos' slow mode where a move needs
@@ -431,11 +435,11 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
   if (basis == Basis::shaped_step) {
     return detail::family_min_time(r, detail::ShapedFamily(r), last,
                                    avoid ? detail::SlowMode::wait : detail::SlowMode::ignore,
-                                   good_enough_s, count);
+                                   joint_row_weight, good_enough_s, count);
   }
   return detail::family_min_time(r, detail::PulseFamily(r), last,
                                  avoid ? detail::SlowMode::skip : detail::SlowMode::ignore,
-                                 good_enough_s, count);
+                                 joint_row_weight, good_enough_s, count);
 }
 
 // Where the drain spikes of every family miss under `saturation: allowed` (their kicks against
@@ -446,15 +450,15 @@ detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverReq
                                                double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
   return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true,
-                                 detail::SlowMode::wait, good_enough_s, count);
+                                 detail::SlowMode::wait, 1.0, good_enough_s, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
-// the plan closest to feasible. A feasible plan within kCloseToReference of the reference
-// duration ends the search, since no family can do much better; so does one within the
-// yardstick Y, the workspace's target: the next family costs about as much again and, over the
-// workspace sweep, shortened 9 of 200 such plans by 0.5-10 % (docs/optimizer.md). Within a
-// family such a plan spares the other seeds at its coast speed, for the same reason.
+// the plan closest to feasible. A feasible plan within the second yardstick Y2 (the families'
+// target, a little above the reference duration) or the reference itself ends the search: the
+// next family costs about as much again. Within a family such a plan spares the other seeds at
+// its coast speed, for the same reason. Without such a plan, under `saturation: allowed`, the
+// families are solved again on other paths (kRetryJointRowWeights).
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
                            const OptimizerSettings& settings, double reference_s,
                            SolverInfo* info) {
@@ -463,7 +467,19 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
   std::string tried;
   const std::vector<Basis> bases = planned_bases(r);
   const double good_enough_s =
-      std::max(kCloseToReference * reference_s, duration_yardstick_s(r));
+      std::max(reference_s, second_duration_yardstick_s(r));
+  const auto keep_if_better = [&](detail::FamilySearchOutcome out, Basis basis) {
+    const bool better = !best || (out.feasible && !best->feasible) ||
+                        (out.feasible && out.plan.duration_s() < best->plan.duration_s()) ||
+                        (!out.feasible && !best->feasible && out.worst_ratio < best->worst_ratio);
+    if (better) {
+      best = std::move(out);
+      best_basis = basis;
+    }
+  };
+  const auto good_enough = [&] {
+    return best && best->feasible && best->plan.duration_s() <= good_enough_s;
+  };
   for (Basis basis : bases) {
     if (search.cancelled() || search.budget_spent()) break;
     detail::FamilySearchOutcome out;
@@ -472,17 +488,27 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
           minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
       out.worst_ratio = out.feasible ? 1.0 : 1e9;
     } else {
-      out = minimize_time_in_family(search, r, basis, basis == bases.back(), good_enough_s);
+      out = minimize_time_in_family(search, r, basis, basis == bases.back(), 1.0, good_enough_s);
     }
     tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
-    const bool better = !best || (out.feasible && !best->feasible) ||
-                        (out.feasible && out.plan.duration_s() < best->plan.duration_s()) ||
-                        (!out.feasible && !best->feasible && out.worst_ratio < best->worst_ratio);
-    if (better) {
-      best = std::move(out);
-      best_basis = basis;
+    keep_if_better(std::move(out), basis);
+    if (good_enough()) break;
+  }
+  // Under `saturation: avoid` the long moves wait for the servos' slow mode: no path is shorter.
+  for (double weight : kRetryJointRowWeights) {
+    for (Basis basis : bases) {
+      if (basis == Basis::bang_coast_bang || r.saturation == Saturation::avoid ||
+          good_enough() || search.cancelled() || search.budget_spent()) {
+        continue;
+      }
+      keep_if_better(minimize_time_in_family(search, r, basis, basis == bases.back(), weight,
+                                             good_enough_s),
+                     basis);
+      char buf[80];
+      std::snprintf(buf, sizeof buf, ", %s with the joints' rows weighted %gx",
+                    basis_name(basis), weight);
+      tried += buf;
     }
-    if (best->feasible && best->plan.duration_s() <= good_enough_s) break;
   }
   const bool shaped = std::find(bases.begin(), bases.end(), Basis::shaped_step) != bases.end();
   if (best && !best->feasible && shaped && r.saturation == Saturation::allowed &&

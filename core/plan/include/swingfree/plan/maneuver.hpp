@@ -137,6 +137,11 @@ double longest_period_s(const ManeuverRequest& r);
 // by the zero-vibration shaper takes D + T/2 on the linear pendulum.
 double duration_yardstick_s(const ManeuverRequest& r);
 
+// The tighter yardstick Y2 of the command families beyond bang-coast-bang (docs/optimizer.md):
+// max(D + 0.4 T, D / 2 + 0.6 T), D and T as for duration_yardstick_s(): a little above the
+// speed-limited optimum, which takes (D + T) / 2 for D <= T and at most D + T / 3.
+double second_duration_yardstick_s(const ManeuverRequest& r);
+
 // The bound on every tf: max_duration when given, else the slowest axis at its speed limit plus
 // six longest periods (room for the servos' creep) and, on the servo model, the time the servos'
 // slow position mode takes to drain the error a move at that speed leaves (under
