@@ -463,9 +463,11 @@ class FamilySolve {
             (f.joint_at_end[i] - f.joint_at_hold[i]) * creep_extrapolation(cables_[c]);
         const double mid = f.joint_at_hold[i] + 0.5 * creep_to_end - target;
         const double creep = 0.5 * creep_to_end;
-        const double scale = joint_row_weight_ / axes_[i].tolerance;
-        (*residuals)(base + 2 * kSwingSamples + 2 * i) = mid * scale;
-        (*residuals)(base + 2 * kSwingSamples + 2 * i + 1) = creep * scale;
+        // At weight 1 exactly error / tolerance: the solve's path follows the rows' last bits.
+        (*residuals)(base + 2 * kSwingSamples + 2 * i) =
+            joint_row_weight_ * (mid / axes_[i].tolerance);
+        (*residuals)(base + 2 * kSwingSamples + 2 * i + 1) =
+            joint_row_weight_ * (creep / axes_[i].tolerance);
       }
       *worst_ratio = std::max(*worst_ratio, constraint_ratio(f.metrics));
     }
