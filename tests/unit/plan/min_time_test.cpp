@@ -28,6 +28,9 @@ TEST(MinTime, PaperCaseWithDefaultOptionsBeatsThePaperAndTheYardstick) {
   // Yardstick: slew 40 deg at its saturated 13.51 deg/s (2.961 s) + 0.75 of the 2.006 s period.
   EXPECT_NEAR(duration_yardstick_s(r), 2.961 + 0.75 * 2.006, 0.002);
   EXPECT_LE(res.duration_s, duration_yardstick_s(r));
+  // Y2: the same travel + 0.4 of the period (D > T, so D + 0.4 T is the larger branch).
+  EXPECT_NEAR(second_duration_yardstick_s(r), 2.961 + 0.4 * 2.006, 0.002);
+  EXPECT_LE(res.duration_s, second_duration_yardstick_s(r));
   EXPECT_LT(res.duration_s, 4.46);
   EXPECT_GE(res.duration_s, kinematic_lower_bound_s(r));
   const ManeuverMetrics& m = res.metrics_servo;

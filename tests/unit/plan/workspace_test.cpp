@@ -3,7 +3,8 @@
 // modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
 // maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
-// straight line's optimum; long slews whose servo only its slow mode drains (under
+// straight line's optimum; a maneuver whose first solves miss Y2 is solved again on other paths
+// and ends within it; long slews whose servo only its slow mode drains (under
 // saturation: avoid) wait for it and then hold the joint, and under allowed the longest slew
 // alone drains it with spikes instead.
 #include <gtest/gtest.h>
@@ -141,6 +142,7 @@ TEST(Workspace, ASlewAloneLuffsOutAndBackToEndWithinY2) {
     const double y2_s = std::max(travel_s + 0.4 * period_s, 0.5 * travel_s + 0.6 * period_s);
     SCOPED_TRACE(testing::Message() << "slew " << c.start[0] << " -> " << c.end[0] << ": "
                                     << res.duration_s << " s, Y2 " << y2_s << " s");
+    EXPECT_NEAR(second_duration_yardstick_s(r), y2_s, 1e-9);
     EXPECT_TRUE(res.solver.feasible);
     EXPECT_LE(res.duration_s, y2_s);
     EXPECT_TRUE(res.plan.axis[static_cast<int>(Axis::luff)].active);
@@ -150,6 +152,26 @@ TEST(Workspace, ASlewAloneLuffsOutAndBackToEndWithinY2) {
     EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
     EXPECT_LE(m.held_joint_error[static_cast<int>(Axis::luff)], r.position_tolerance_rad);
     EXPECT_LE(m.held_joint_error[static_cast<int>(Axis::slew)], r.position_tolerance_rad);
+  }
+}
+
+// A 41 deg slew on a short cable whose fastest coast trades the slew's creep against the swing:
+// with the joints' residual rows weighted as the swing samples that solve settles with the slew
+// held 0.125 deg off (0.1 deg allowed), and a slower coast's plan takes 3.53 s, above Y2
+// (3.43 s). Solved again on other paths (the joints' rows weighted heavier) it meets every
+// tolerance within Y2 (docs/optimizer.md, "Solving again on other paths").
+TEST(Workspace, AMissOfY2IsSolvedAgainOnAnotherPath) {
+  const ManeuverRequest r = request({{55.64, 54.57, 0.57}, {14.81, 54.57, 0.57}, kAllowed});
+  const ManeuverResult res = optimize(r);
+  SCOPED_TRACE(testing::Message() << res.duration_s << " s, Y2 " << second_duration_yardstick_s(r)
+                                  << " s; " << res.solver.global_algorithm);
+  ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+  EXPECT_LE(res.duration_s, second_duration_yardstick_s(r));
+  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
+  ASSERT_TRUE(m.completed);
+  EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
+  for (Axis a : {Axis::slew, Axis::luff}) {
+    EXPECT_LE(m.held_joint_error[static_cast<int>(a)], r.position_tolerance_rad);
   }
 }
 
