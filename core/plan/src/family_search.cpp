@@ -405,9 +405,9 @@ class FamilySolve {
 
   // Residuals in tolerance units over the design cable lengths (the swing samples after tf over
   // the allowed residual amplitude, the joints' mid-hold error and creep over their tolerance
-  // times joint_row_weight_, and the pull towards the shorter plan) and the worst constraint ratio of the real metrics. False
-  // when the evaluation was refused. Records the flights' checkpoints (one per design cable)
-  // into `record`, or continues those of `base` (fly()).
+  // times joint_row_weight_, and the pull towards the shorter plan) and the worst constraint
+  // ratio of the real metrics. False when the evaluation was refused. Records the flights'
+  // checkpoints (one per design cable) into `record`, or continues those of `base` (fly()).
   bool evaluate(const std::vector<double>& x, double fraction, Eigen::VectorXd* residuals,
                 double* worst_ratio, std::vector<FlightRecord>* record = nullptr,
                 const std::vector<FlightRecord>* base = nullptr) {
