@@ -35,9 +35,9 @@ constexpr double kMinTimeFtolRel = 1e-6;
 // the reference duration) under `saturation: allowed`, the families are solved again with the
 // joints' residual rows weighted these times against the swing samples (family_search.hpp), in
 // this order until one does: the same tolerances, other paths through the solve. Over the
-// workspace sweep's first two draws each weight brought plans within Y2 that the others missed
+// workspace sweep's draws each weight brought plans within Y2 that the others missed
 // (docs/optimizer.md, "Solving again on other paths").
-constexpr double kRetryJointRowWeights[] = {2.0, 4.0, 8.0, 0.5};
+constexpr double kRetryJointRowWeights[] = {2.0, 4.0, 8.0, 0.5, 1.5, 3.0};
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
