@@ -38,6 +38,8 @@ constexpr double kMinTimeFtolRel = 1e-6;
 // workspace sweep's draws each weight brought plans within Y2 that the others missed
 // (docs/optimizer.md, "Solving again on other paths").
 constexpr double kRetryJointRowWeights[] = {2.0, 4.0, 8.0, 0.5, 1.5, 3.0};
+// The first solves weigh a joint's rows as the swing samples are weighed.
+constexpr double kFirstJointRowWeight = 1.0;
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
@@ -451,7 +453,8 @@ detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverReq
                                                double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
   return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true,
-                                 detail::SlowMode::wait, 1.0, good_enough_s, count);
+                                 detail::SlowMode::wait, kFirstJointRowWeight, good_enough_s,
+                                 count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
@@ -489,28 +492,30 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
           minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
       out.worst_ratio = out.feasible ? 1.0 : 1e9;
     } else {
-      out = minimize_time_in_family(search, r, basis, basis == bases.back(), 1.0, good_enough_s);
+      out = minimize_time_in_family(search, r, basis, basis == bases.back(), kFirstJointRowWeight,
+                                    good_enough_s);
     }
     tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
     keep_if_better(std::move(out), basis);
     if (good_enough()) break;
   }
-  // Under `saturation: avoid` the long moves wait for the servos' slow mode: no path is shorter.
-  for (double weight : kRetryJointRowWeights) {
-    for (Basis basis : bases) {
-      if (basis == Basis::bang_coast_bang || r.saturation == Saturation::avoid ||
-          good_enough() || search.cancelled() || search.budget_spent()) {
-        continue;
+  const auto solve_on_other_paths = [&] {
+    for (double weight : kRetryJointRowWeights) {
+      for (Basis basis : bases) {
+        if (basis == Basis::bang_coast_bang) continue;
+        if (good_enough() || search.cancelled() || search.budget_spent()) return;
+        keep_if_better(minimize_time_in_family(search, r, basis, basis == bases.back(), weight,
+                                               good_enough_s),
+                       basis);
+        char buf[80];
+        std::snprintf(buf, sizeof buf, ", %s with the joints' rows weighted %gx",
+                      basis_name(basis), weight);
+        tried += buf;
       }
-      keep_if_better(minimize_time_in_family(search, r, basis, basis == bases.back(), weight,
-                                             good_enough_s),
-                     basis);
-      char buf[80];
-      std::snprintf(buf, sizeof buf, ", %s with the joints' rows weighted %gx",
-                    basis_name(basis), weight);
-      tried += buf;
     }
-  }
+  };
+  // Under `saturation: avoid` the long moves wait for the servos' slow mode: no path is shorter.
+  if (r.saturation == Saturation::allowed) solve_on_other_paths();
   const bool shaped = std::find(bases.begin(), bases.end(), Basis::shaped_step) != bases.end();
   if (best && !best->feasible && shaped && r.saturation == Saturation::allowed &&
       r.model.actuators.model == ActuatorModel::servo && !search.cancelled() &&
