@@ -3,10 +3,11 @@
 // ramps centred on them), then one hold after the last axis' end. Seeded first from slew and
 // luff pulses solved in the plane (slew_luff_pulses.hpp; a slew alone's luff goes out and back),
 // then from the speed-limited optimum of the linear pendulum (reference_duration.hpp) at that
-// coast speed, with the dead-zone shortfall added to the travel, and a moving slew also from the
-// planar pendulum's pulse train (slew_pulse_train.hpp). The hoist, which does not swing the
-// payload, is one pulse. An axis whose servo would end its pulses with a position error beyond
-// its rest band gets drain spikes (drain_spike.hpp).
+// coast speed, with the dead-zone shortfall added to the travel (not for a slew alone under
+// saturation allowed, where the plane finds pulses), and a moving slew also from the planar
+// pendulum's pulse train (slew_pulse_train.hpp). The hoist, which does not swing the payload, is
+// one pulse. An axis whose servo would end its pulses with a position error beyond its rest band
+// gets drain spikes (drain_spike.hpp).
 #pragma once
 
 #include <map>
@@ -23,8 +24,9 @@ class PulseFamily final : public SolveFamily {
   explicit PulseFamily(const ManeuverRequest& r);
   const char* name() const override { return "speed-limited pulses"; }
   std::vector<double> seed(double fraction) const override;
-  // The other seeds: the straight-line optimum's and, for a moving slew, the planar train's
-  // (each wins some long slews, where a slew alone's excursion is capped small).
+  // The other seeds: the straight-line optimum's (not for a slew alone under saturation allowed
+  // that has the plane's) and, for a moving slew, the planar train's (each wins some long slews,
+  // where a slew alone's excursion is capped small).
   std::optional<std::vector<double>> other_seed(double fraction, int k) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
   // The last pulse's end plus the hold (drain spikes follow it on the sample grid).
