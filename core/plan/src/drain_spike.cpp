@@ -51,14 +51,15 @@ std::optional<DrainSeed> DrainSpikes::seed(
       std::abs(servo_saturated_joint_speed(p, drain > 0.0)) / r_.sample_hz;
   const double efficiency = std::max(0.5, 1.0 - 2.0 * joint_per_spike / std::abs(drain));
   double area = drain / efficiency;
+  const double first_share = split_ == DrainSplit::halves ? 0.5 : 0.0;
   for (int pass = 0; pass < kSeedPasses; ++pass) {
     const RateProfile plain = command_for(requested + kept - area);
     std::vector<double> t = plain.knot_times_s(), v = plain.knot_rates();
-    add(a, 0.5 * area, 0.5 * area, &t, &v);
+    add(a, first_share * area, (1.0 - first_share) * area, &t, &v);
     const double error = servo_end_position_error_rad(p, RateProfile(t, v), start_error);
     area += (target - error) / p.gear_ratio / efficiency;
   }
-  return DrainSeed{0.5 * area, 0.5 * area, requested + kept - area};
+  return DrainSeed{first_share * area, (1.0 - first_share) * area, requested + kept - area};
 }
 
 void DrainSpikes::add(Axis a, double first_area, double end_area, std::vector<double>* t,

@@ -4,10 +4,10 @@
 // of seconds after the command ends. A brief command far beyond the saturated speed, opposite to
 // that error, saturates the amplifier: the motor runs at its saturated speed while the command
 // runs ahead, so the error drains within two command samples while the joint moves a little.
-// That little is a kick to the payload; the drain is therefore split into two spikes half a
-// pendulum period apart, whose kicks cancel on the linear pendulum (as the two impulses of a
-// zero-vibration shaper do): one half a period before the axis' command ends, one after it. Their
-// signed areas are two more unknowns of the min_time families that use them.
+// That little is a kick to the payload. There are two spikes: one half an end period before the
+// axis' command ends, one after it. Their signed areas are two more unknowns of the min_time
+// families that use them, seeded with the whole drain in the spike after the end or half in each
+// (DrainSplit).
 #pragma once
 
 #include <functional>
@@ -26,9 +26,16 @@ struct DrainSeed {
   double commanded{0.0};
 };
 
+// How a seed shares the drain between the spikes. Halves kick the linear pendulum equally half a
+// period apart, so their kicks cancel there; on the servo a spike during a full-speed coast kicks
+// several times harder than one at rest (the amplifier swings from one limit to the other), and
+// the boom turns between them. The spike after the end alone kicks where the boom has stopped,
+// a kick the end's own pulses can answer (docs/optimizer.md, "What the servo model allows").
+enum class DrainSplit { end_spike, halves };
+
 class DrainSpikes {
  public:
-  explicit DrainSpikes(const ManeuverRequest& r) : r_(r) {}
+  DrainSpikes(const ManeuverRequest& r, DrainSplit split) : r_(r), split_(split) {}
   // The spikes for an axis' command, command_for(distance) being its rate history without them
   // that travels `distance`: seeded so that the servo (integrated alone) ends with its error in
   // the middle of its rest band and the joint on its target. None where the error already ends
@@ -46,5 +53,6 @@ class DrainSpikes {
                  std::vector<double>* v) const;
 
   const ManeuverRequest& r_;
+  DrainSplit split_;
 };
 }  // namespace swingfree::detail

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -31,15 +32,29 @@ constexpr nlopt_algorithm kLocalAlgorithm = NLOPT_LN_BOBYQA;
 // 4.95 s on the paper case.
 constexpr double kResidualFtolRel = 1e-4;
 constexpr double kMinTimeFtolRel = 1e-6;
+// A path through a family's solve: the weight of the joints' residual rows against the swing
+// samples (family_search.hpp) and how the seeds share a drain between the spikes (DrainSplit).
+struct SolvePath {
+  double joint_row_weight;
+  detail::DrainSplit split;
+};
+// The first solves weigh a joint's rows as the swing samples are weighed and seed a drain in the
+// spike after the end.
+constexpr SolvePath kFirstPath{1.0, detail::DrainSplit::end_spike};
 // Where no min_time family's plan ends within the families' target (the second yardstick Y2, or
-// the reference duration) under `saturation: allowed`, the families are solved again with the
-// joints' residual rows weighted these times against the swing samples (family_search.hpp), in
-// this order until one does: the same tolerances, other paths through the solve. Over the
-// workspace sweep's draws each weight brought plans within Y2 that the others missed
-// (docs/optimizer.md, "Solving again on other paths").
-constexpr double kRetryJointRowWeights[] = {2.0, 4.0, 8.0, 0.5, 1.5, 3.0};
-// The first solves weigh a joint's rows as the swing samples are weighed.
-constexpr double kFirstJointRowWeight = 1.0;
+// the reference duration) under `saturation: allowed`, the families are solved again on these
+// paths in this order until one does: the same tolerances, other paths through the solve. Over
+// the workspace sweep's draws each weight and each split brought plans within Y2 that the others
+// missed (docs/optimizer.md, "Solving again on other paths"). A halved drain is tried only in a
+// family whose seeds drained.
+constexpr SolvePath kOtherPaths[] = {
+    {1.0, detail::DrainSplit::halves}, {2.0, detail::DrainSplit::end_spike},
+    {2.0, detail::DrainSplit::halves}, {4.0, detail::DrainSplit::end_spike},
+    {4.0, detail::DrainSplit::halves}, {8.0, detail::DrainSplit::end_spike},
+    {8.0, detail::DrainSplit::halves}, {0.5, detail::DrainSplit::end_spike},
+    {0.5, detail::DrainSplit::halves}, {1.5, detail::DrainSplit::end_spike},
+    {1.5, detail::DrainSplit::halves}, {3.0, detail::DrainSplit::end_spike},
+    {3.0, detail::DrainSplit::halves}};
 
 // Seed paper Tables 4 and 6: tp1, tp2, tf (s) for slew and luff.
 struct PaperColumn {
@@ -425,24 +440,28 @@ bool minimize_time_bang_coast_bang(Search& search, const ManeuverRequest& r,
   return true;
 }
 
-// One min_time family's solve (family_search.hpp); `last`: no other family follows.
+// One min_time family's solve on a path (family_search.hpp); `last`: no other family follows.
+// *drained: whether the family's seeds gave an axis drain spikes.
 detail::FamilySearchOutcome minimize_time_in_family(Search& search, const ManeuverRequest& r,
-                                                    Basis basis, bool last,
-                                                    double joint_row_weight,
-                                                    double good_enough_s) {
+                                                    Basis basis, bool last, const SolvePath& path,
+                                                    double good_enough_s, bool* drained) {
   const auto count = [&search] { return search.count_evaluation(); };
   // Under `saturation: avoid` the shaped steps wait for the servos' slow mode where a move needs
   // it; the pulses leave such coasts to them (over the workspace sweep the shaped steps' waiting
   // plan was the shorter in every case).
   const bool avoid = r.saturation == Saturation::avoid;
+  const auto solve = [&](const detail::SolveFamily& family, detail::SlowMode slow_mode) {
+    detail::FamilySearchOutcome out = detail::family_min_time(
+        r, family, last, slow_mode, path.joint_row_weight, good_enough_s, count);
+    *drained = family.seeded_drain_spikes();
+    return out;
+  };
   if (basis == Basis::shaped_step) {
-    return detail::family_min_time(r, detail::ShapedFamily(r), last,
-                                   avoid ? detail::SlowMode::wait : detail::SlowMode::ignore,
-                                   joint_row_weight, good_enough_s, count);
+    return solve(detail::ShapedFamily(r, path.split),
+                 avoid ? detail::SlowMode::wait : detail::SlowMode::ignore);
   }
-  return detail::family_min_time(r, detail::PulseFamily(r), last,
-                                 avoid ? detail::SlowMode::skip : detail::SlowMode::ignore,
-                                 joint_row_weight, good_enough_s, count);
+  return solve(detail::PulseFamily(r, path.split),
+               avoid ? detail::SlowMode::skip : detail::SlowMode::ignore);
 }
 
 // Where the drain spikes of every family miss under `saturation: allowed` (their kicks against
@@ -452,9 +471,9 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
 detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverRequest& r,
                                                double good_enough_s) {
   const auto count = [&search] { return search.count_evaluation(); };
-  return detail::family_min_time(r, detail::ShapedFamily(r, /*drain=*/false), true,
-                                 detail::SlowMode::wait, kFirstJointRowWeight, good_enough_s,
-                                 count);
+  return detail::family_min_time(r, detail::ShapedFamily(r, kFirstPath.split, /*drain=*/false),
+                                 true, detail::SlowMode::wait, kFirstPath.joint_row_weight,
+                                 good_enough_s, count);
 }
 
 // min_time in the request's families, in order: the shortest feasible plan wins; without one,
@@ -462,7 +481,7 @@ detail::FamilySearchOutcome wait_for_slow_mode(Search& search, const ManeuverReq
 // target, a little above the reference duration) or the reference itself ends the search: the
 // next family costs about as much again. Within a family such a plan spares the other seeds at
 // its coast speed, for the same reason. Without such a plan, under `saturation: allowed`, the
-// families are solved again on other paths (kRetryJointRowWeights).
+// families are solved again on other paths (kOtherPaths).
 ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
                            const OptimizerSettings& settings, double reference_s,
                            SolverInfo* info) {
@@ -484,6 +503,15 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
   const auto good_enough = [&] {
     return best && best->feasible && best->plan.duration_s() <= good_enough_s;
   };
+  // Per family: whether its seeds drained so far (a family not solved yet counts as one that did).
+  std::map<Basis, bool> drained;
+  const auto solve_in = [&](Basis basis, const SolvePath& path) {
+    bool seeded_spikes = false;
+    detail::FamilySearchOutcome out = minimize_time_in_family(
+        search, r, basis, basis == bases.back(), path, good_enough_s, &seeded_spikes);
+    drained[basis] = drained[basis] || seeded_spikes;
+    return out;
+  };
   for (Basis basis : bases) {
     if (search.cancelled() || search.budget_spent()) break;
     detail::FamilySearchOutcome out;
@@ -492,24 +520,25 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
           minimize_time_bang_coast_bang(search, r, settings, &out.plan, &out.stop_reason);
       out.worst_ratio = out.feasible ? 1.0 : 1e9;
     } else {
-      out = minimize_time_in_family(search, r, basis, basis == bases.back(), kFirstJointRowWeight,
-                                    good_enough_s);
+      out = solve_in(basis, kFirstPath);
     }
     tried += (tried.empty() ? "" : ", ") + std::string(basis_name(basis));
     keep_if_better(std::move(out), basis);
     if (good_enough()) break;
   }
   const auto solve_on_other_paths = [&] {
-    for (double weight : kRetryJointRowWeights) {
+    for (const SolvePath& path : kOtherPaths) {
       for (Basis basis : bases) {
         if (basis == Basis::bang_coast_bang) continue;
+        // Without spikes the split changes nothing: the same path again.
+        const auto seen = drained.find(basis);
+        if (path.split != kFirstPath.split && seen != drained.end() && !seen->second) continue;
         if (good_enough() || search.cancelled() || search.budget_spent()) return;
-        keep_if_better(minimize_time_in_family(search, r, basis, basis == bases.back(), weight,
-                                               good_enough_s),
-                       basis);
-        char buf[80];
-        std::snprintf(buf, sizeof buf, ", %s with the joints' rows weighted %gx",
-                      basis_name(basis), weight);
+        keep_if_better(solve_in(basis, path), basis);
+        char buf[120];
+        std::snprintf(buf, sizeof buf, ", %s with the joints' rows weighted %gx%s",
+                      basis_name(basis), path.joint_row_weight,
+                      path.split == detail::DrainSplit::halves ? " and the drain halved" : "");
         tried += buf;
       }
     }

@@ -59,9 +59,9 @@ void append_pulse_in_order(Pulse p, double rate, double ramp_s, double latest_s,
 
 }  // namespace
 
-PulseFamily::PulseFamily(const ManeuverRequest& r)
+PulseFamily::PulseFamily(const ManeuverRequest& r, DrainSplit split)
     : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)),
-      drains_(r) {
+      drains_(r, split) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }
@@ -239,6 +239,15 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
   seeded_[fraction] = kind;
   seeds_[{fraction, kind}] = {x, std::move(layout)};
   return x;
+}
+
+bool PulseFamily::seeded_drain_spikes() const {
+  for (const auto& made : seeds_) {
+    for (const AxisLayout& entry : made.second.second) {
+      if (entry.drain) return true;
+    }
+  }
+  return false;
 }
 
 ManeuverPlan PulseFamily::plan_at(const std::vector<double>& x, double fraction) const {

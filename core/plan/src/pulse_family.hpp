@@ -21,7 +21,8 @@ namespace swingfree::detail {
 
 class PulseFamily final : public SolveFamily {
  public:
-  explicit PulseFamily(const ManeuverRequest& r);
+  // split: how the seeds share a drain between the spikes.
+  PulseFamily(const ManeuverRequest& r, DrainSplit split);
   const char* name() const override { return "speed-limited pulses"; }
   std::vector<double> seed(double fraction) const override;
   // The other seeds: the straight-line optimum's (not for a slew alone under saturation allowed
@@ -35,6 +36,7 @@ class PulseFamily final : public SolveFamily {
   double unknown_scale(std::size_t j) const override;
   bool starts_at_upper_bound(std::size_t) const override { return false; }
   std::vector<double> pulls(const std::vector<double>& x) const override;
+  bool seeded_drain_spikes() const override;
 
  private:
   // How the slew and the luff are seeded: from the straight line's speed-limited optimum, from

@@ -24,9 +24,9 @@ constexpr double kMinSpeedFraction = 0.3;
 
 }  // namespace
 
-ShapedFamily::ShapedFamily(const ManeuverRequest& r, bool drain)
+ShapedFamily::ShapedFamily(const ManeuverRequest& r, DrainSplit split, bool drain)
     : r_(r), axes_(axis_setups(r)), ramp_s_(level_ramp_s(r)), horizon_s_(own_time_horizon_s(r)),
-      drains_(r) {
+      drains_(r, split) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
   }

@@ -15,8 +15,9 @@ namespace swingfree::detail {
 
 class ShapedFamily final : public SolveFamily {
  public:
-  // drain false: no axis gets drain spikes (the plan that waits for the servos' slow mode).
-  explicit ShapedFamily(const ManeuverRequest& r, bool drain = true);
+  // split: how the seeds share a drain between the spikes; drain false: no axis gets drain
+  // spikes (the plan that waits for the servos' slow mode).
+  ShapedFamily(const ManeuverRequest& r, DrainSplit split, bool drain = true);
   const char* name() const override { return "shaped steps"; }
   std::vector<double> seed(double fraction) const override;
   ManeuverPlan plan_at(const std::vector<double>& x, double fraction) const override;
@@ -26,6 +27,7 @@ class ShapedFamily final : public SolveFamily {
   double unknown_scale(std::size_t j) const override;
   bool starts_at_upper_bound(std::size_t j) const override;
   std::vector<double> pulls(const std::vector<double>& x) const override;
+  bool seeded_drain_spikes() const override { return !drained_.empty(); }
 
  private:
   double cable_at(double t_s, double hoist_end_s) const;

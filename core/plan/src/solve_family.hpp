@@ -60,6 +60,9 @@ class SolveFamily {
   virtual bool starts_at_upper_bound(std::size_t j) const = 0;
   // Weak residual rows that prefer the shorter plan among those meeting the tolerances.
   virtual std::vector<double> pulls(const std::vector<double>& x) const = 0;
+  // Whether a seed made so far gave an axis drain spikes: only then does another DrainSplit
+  // start another path.
+  virtual bool seeded_drain_spikes() const = 0;
 };
 
 }  // namespace swingfree::detail

@@ -1,11 +1,14 @@
 // The joint servos of the seed paper (eqs 4-10, Table 2, motor side with gear ratio N): saturated
 // speeds, the slew dead-zone's positioning error and rest band, the linear-range response
 // against the closed-loop solution, the quasi-static end error against the full servo, the slow
-// position mode's lag and decay, and an equilibrium start that does not move.
+// position mode's lag and decay, a drain spike's cost in a coast and at rest, and an equilibrium
+// start that does not move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "sim_test_support.hpp"
 #include "swingfree/sim/payload.hpp"
@@ -298,6 +301,46 @@ TEST(Servo, SlowModeSetsTheLagOfASteadyCommandAndItsDecay) {
   ServoParams no_integral = model.actuators.servo[kSlew];
   no_integral.ki_V_per_rad = 0.0;
   EXPECT_EQ(servo_slow_mode(no_integral).rate_per_s, 0.0);
+}
+
+// A drain spike (docs/optimizer.md, "What the servo model allows"): two command samples far beyond
+// the saturated speed, against the motion. During a coast beyond the saturated speed the slew's
+// amplifier swings from one limit to the other, at rest only from zero to one: the same spike
+// costs the coasting joint over twice the travel it costs the resting one (2.8 times here; the
+// motor's drive changes twice as much), and that travel is the kick the payload gets (the spike
+// is far shorter than the period). So halves of a drain, one in the coast and one after the
+// stop, do not kick alike, as they would on the linear pendulum.
+TEST(Servo, ADrainSpikeDuringACoastKicksHarderThanOneAtRest) {
+  const CraneModel model = paper_servo_model();
+  const ServoParams& p = model.actuators.servo[kSlew];
+  const double speed = 1.03 * servo_saturated_joint_speed(p, true);
+  const double stop_s = 4.0;
+  const RateProfile coast({0.0, 0.02, stop_s, stop_s + 0.02}, {0.0, speed, speed, 0.0});
+  // The coast, with a spike of area 2 deg from at_s (none where at_s < 0): 15 saturated speeds.
+  const auto with_spike_at = [&](double at_s) {
+    const double peak = at_s < 0.0 ? 0.0 : -deg_to_rad(200.0);
+    const RateProfile spike({at_s, at_s + 0.01, at_s + 0.02}, {0.0, peak, 0.0});
+    std::vector<double> t = coast.knot_times_s();
+    if (at_s >= 0.0) t.insert(t.end(), spike.knot_times_s().begin(), spike.knot_times_s().end());
+    std::sort(t.begin(), t.end());
+    std::vector<double> v;
+    for (double tk : t) v.push_back(coast.rate_at(tk) + (at_s >= 0.0 ? spike.rate_at(tk) : 0.0));
+    JointCommands c;
+    c.axis[kSlew] = RateProfile(t, v);
+    return run(model, c, kStart, 12.0);
+  };
+  const RunLog plain = with_spike_at(-1.0);
+  const RunLog in_coast = with_spike_at(2.0);
+  const RunLog at_rest = with_spike_at(8.0);
+  const auto joint_at = [](const RunLog& log, double t_s) {
+    return log.samples[static_cast<std::size_t>(std::lround(100.0 * t_s))].joint[kSlew];
+  };
+  const double coast_cost = joint_at(plain, 3.5) - joint_at(in_coast, 3.5);
+  const double rest_cost = joint_at(plain, 9.5) - joint_at(at_rest, 9.5);
+  std::printf("a 2 deg drain spike costs the joint %.4f deg in a coast at 1.03 saturated speeds, "
+              "%.4f deg at rest\n", rad_to_deg(coast_cost), rad_to_deg(rest_cost));
+  EXPECT_GT(rest_cost, 0.0);
+  EXPECT_GT(coast_cost, 2.0 * rest_cost);
 }
 
 // Zero commands from a rest start: the servos hold their bias and the payload hangs still (with

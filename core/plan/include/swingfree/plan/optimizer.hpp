@@ -19,7 +19,7 @@ namespace swingfree {
 
 // Identifies the optimizer's algorithm; part of cache keys, so it changes with any change of
 // results.
-inline constexpr const char* kSolverVersion = "swingfree-opt/21";
+inline constexpr const char* kSolverVersion = "swingfree-opt/22";
 
 // Called after every cost evaluation with the fraction of the evaluation budget used (0..1) and
 // the evaluations so far. Returning false cancels; the optimizer then returns within one
@@ -34,9 +34,9 @@ struct OptimizerSettings {
   // ranks them poorly (the lowest came from the 9th-ranked start), so ten are polished.
   int polished_starts{10};
   int local_max_evaluations{200};  // per local polish
-  // Over all phases. The min_time families' solves on other paths (optimizer.cpp) take up to
-  // about 8,000 on the workspace sweep's longest slews; most requests take a few hundred.
-  int max_evaluations{8000};
+  // Over all phases. The min_time families' solves on other paths (optimizer.cpp) take 8,000 and
+  // more on some of the workspace sweep's longest slews; most requests take a few hundred.
+  int max_evaluations{12000};
   double min_time_resolution_s{0.02};  // min_time stops once its time step is below this
   int step_max_evaluations{80};  // per min_time continuation polish (one shortening step)
   // min_time continuation chains, each from another start point feasible at max_duration; the
