@@ -53,7 +53,12 @@ void append_pulse_in_order(Pulse p, double rate, double ramp_s, double latest_s,
                            double* earliest_s, std::vector<double>* t, std::vector<double>* v) {
   p.start_s = std::clamp(p.start_s, *earliest_s, std::max(*earliest_s, latest_s));
   p.end_s = std::clamp(p.end_s, p.start_s, std::max(p.start_s, latest_s));
+  const std::size_t first = t->size();
   append_pulse(p, rate, ramp_s, t, v);
+  // A triangle centred on *earliest_s starts on the last knot so far, but for rounding.
+  for (std::size_t k = std::max<std::size_t>(first, 1); k < t->size(); ++k) {
+    (*t)[k] = std::max((*t)[k], (*t)[k - 1]);
+  }
   *earliest_s = t->back() + ramp_s;
 }
 

@@ -105,9 +105,12 @@ ShapedStep ShapedFamily::step_of(const double* p, int i, double fraction) const 
   s.distance = p[4];
   const double fit =
       std::abs(s.distance) / (s.first_level * s.first_s + s.last_level * s.last_s + ramp_s_);
-  s.speed = coast_fraction(static_cast<Axis>(i), fraction) *
-            std::clamp(p[kSpeedSlot], kMinSpeedFraction, 1.0) *
-            std::min(axes_[i].speed_limit, fit);
+  // At most the speed that fits: a saturated coast (a fraction beyond 1) of a short move would
+  // otherwise end its coast before its first step's ramp, the knots out of order.
+  s.speed = std::min(coast_fraction(static_cast<Axis>(i), fraction) *
+                         std::clamp(p[kSpeedSlot], kMinSpeedFraction, 1.0) *
+                         std::min(axes_[i].speed_limit, fit),
+                     fit);
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include "swingfree/sim/shaped_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -59,6 +60,9 @@ RateProfile ShapedStep::to_rate_profile() const {
     t.push_back(s.tf_s());
     rate.push_back(0.0);
   }
+  // A coast of exactly one ramp (a short move's fitting speed) ends on its first step's end but
+  // for rounding.
+  for (std::size_t k = 1; k < t.size(); ++k) t[k] = std::max(t[k], t[k - 1]);
   return RateProfile(std::move(t), std::move(rate));
 }
 
