@@ -97,17 +97,17 @@ std::optional<std::vector<double>> PulseFamily::other_seed(double fraction, int 
   const bool found = plane != seeds_.end() && !plane->second.first.empty();
   // A slew whose luff stays solves the planar train first (its swing cannot use the luff's
   // timing), one with the luff the straight line; the order decides between plans of one length.
-  // Under saturation allowed a slew alone leaves the straight line out: that optimum leaves the
-  // swing it excites turned with the boom. Under avoid, where a long slew's seeds all end near
-  // the creep's tolerance, its near misses (solved again with a longer hold) end some waits
-  // sooner (docs/optimizer.md, "min_time over speed-limited pulses").
+  // The straight line is left out where it was the seed (no plane's found) and for a slew alone
+  // under saturation allowed: that optimum leaves the swing it excites turned with the boom.
+  // Under avoid, where a long slew's seeds all end near the creep's tolerance, its near misses
+  // (solved again with a longer hold) end some waits sooner (docs/optimizer.md, "min_time over
+  // speed-limited pulses").
   std::vector<SlewSeed> others =
       luff_still_ ? std::vector{SlewSeed::planar, SlewSeed::straight_line}
                   : std::vector{SlewSeed::straight_line, SlewSeed::planar};
-  if (luff_still_ && r_.saturation == Saturation::allowed) {
+  if (!found || (luff_still_ && r_.saturation == Saturation::allowed)) {
     std::erase(others, SlewSeed::straight_line);
   }
-  if (!found) std::erase(others, SlewSeed::straight_line);
   if (!axes_[static_cast<int>(Axis::slew)].active) std::erase(others, SlewSeed::planar);
   if (k >= static_cast<int>(others.size())) return std::nullopt;
   return seed_from(fraction, others[k]);
