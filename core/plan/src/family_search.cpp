@@ -55,12 +55,14 @@ constexpr double kNearMissHold = 0.25;
 // Forward-difference step, in unknown scales.
 constexpr double kDifferenceStep = 0.01;
 // The shortening continuation: first step (in longest periods), resolution, the margin a
-// shortened plan must keep, and the weight of the row that pins its duration (per
-// kDurationResolution_s of difference).
+// shortened plan must keep, and the weight of the row that pins its duration (per the pin's
+// resolution of difference).
 constexpr double kFirstShorteningStep = 0.2;
 constexpr double kDurationResolution_s = 0.05;
 constexpr double kShortenedRatio = 0.7;
 constexpr double kPinWeight = 3.0;
+// A shortened plan this close beyond the families' target tries the target itself (shorten()).
+constexpr double kAimAtTarget_s = 2.0 * kDurationResolution_s;
 // How much longer a plan may become for margin (keep_margin()).
 constexpr double kMarginDurationShare = 0.02;
 // Residual window, in end periods, that the solve's trials fly (the swing samples need two; the
@@ -183,7 +185,7 @@ class FamilySolve {
       x[family_.hold_index(x)] += coasts[i].hold_s;
       double ratio = kInfeasible;
       swing_allowance_rad_.assign(cables_.size(), 0.0);
-      pinned_duration_s_.reset();
+      pin_.reset();
       Eigen::MatrixXd jacobian;
       if (!solve(x, fraction, kTargetRatio, &ratio, &jacobian) ||
           !solve_other_seeds(fraction, &x, &ratio, &jacobian) ||
@@ -420,10 +422,9 @@ class FamilySolve {
     // The continuation's pinned duration (shorten()), on the family's continuous duration; zero
     // while none is pinned.
     (*residuals)(residuals->size() - tail) =
-        pinned_duration_s_
-            ? kPinWeight * (family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) /
-                  kDurationResolution_s
-            : 0.0;
+        pin_ ? kPinWeight * (family_.pinned_duration_s(x, fraction) - pin_->duration_s) /
+                   pin_->resolution_s
+             : 0.0;
     // The family's weak pulls: among plans that meet the tolerances, the solve prefers the
     // shorter.
     for (std::size_t k = 0; k < pulls.size(); ++k) {
@@ -538,34 +539,48 @@ class FamilySolve {
   // the duration (the family's continuous one) a step below the last accepted plan and solves
   // again from it (the Jacobian carried along), accepting plans that keep kShortenedRatio of
   // margin and whose flown duration does not grow; the step grows on success and halves on
-  // failure down to kDurationResolution_s. Leaves the shortest accepted plan in x. False when an
-  // evaluation was refused.
+  // failure down to kDurationResolution_s. A plan left less than kAimAtTarget_s beyond the
+  // families' target (good_enough_s_, on the command sample grid) is pinned once more at the
+  // target itself, to the sample: the continuation's resolution is coarser than the gap. Leaves
+  // the shortest accepted plan in x. False when an evaluation was refused.
   bool shorten(std::vector<double>& x, double fraction, double* ratio, Eigen::MatrixXd* J) {
     const double period = longest_period_s(r_);
     double step = kFirstShorteningStep * period;
     double duration = family_.pinned_duration_s(x, fraction);
     double flown_s = family_.plan_at(x, fraction).duration_s();
-    while (step >= kDurationResolution_s) {
-      pinned_duration_s_ = duration - step;
+    // Solves pinned at pinned_s; keeps the trial where it is accepted.
+    const auto try_pinned = [&](double pinned_s, double resolution_s, bool* accepted) {
+      pin_ = Pin{pinned_s, resolution_s};
       std::vector<double> trial = x;
       double trial_ratio = kInfeasible;
       Eigen::MatrixXd trial_J = *J;
       if (!solve(trial, fraction, kShortenedRatio, &trial_ratio, &trial_J)) return false;
       const double trial_duration = family_.pinned_duration_s(trial, fraction);
       const double trial_flown_s = family_.plan_at(trial, fraction).duration_s();
-      if (trial_ratio <= kShortenedRatio && trial_duration < duration &&
-          trial_flown_s <= flown_s) {
-        x = trial;
+      *accepted = trial_ratio <= kShortenedRatio && trial_duration < duration &&
+                  trial_flown_s <= flown_s;
+      if (*accepted) {
+        x = std::move(trial);
         *ratio = trial_ratio;
-        *J = trial_J;
+        *J = std::move(trial_J);
         duration = trial_duration;
         flown_s = trial_flown_s;
-        step *= 1.5;
-      } else {
-        step *= 0.5;
       }
+      return true;
+    };
+    bool accepted = false;
+    while (step >= kDurationResolution_s) {
+      if (!try_pinned(duration - step, kDurationResolution_s, &accepted)) return false;
+      step *= accepted ? 1.5 : 0.5;
     }
-    pinned_duration_s_.reset();
+    const double sample_s = 1.0 / r_.sample_hz;
+    const double target_s = std::floor(good_enough_s_ / sample_s + 1e-9) * sample_s;
+    const double beyond_s = flown_s - target_s;
+    if (beyond_s > 0.0 && beyond_s < kAimAtTarget_s &&
+        !try_pinned(duration - beyond_s, sample_s, &accepted)) {
+      return false;
+    }
+    pin_.reset();
     return true;
   }
 
@@ -595,19 +610,18 @@ class FamilySolve {
     double damping = 1e-3;
     const auto done = [&] {
       return *best_ratio <= target_ratio &&
-             (!pinned_duration_s_ ||
-              std::abs(family_.pinned_duration_s(x, fraction) - *pinned_duration_s_) <=
-                  0.5 * kDurationResolution_s);
+             (!pin_ || std::abs(family_.pinned_duration_s(x, fraction) - pin_->duration_s) <=
+                           0.5 * pin_->resolution_s);
     };
     // A pinned solve starts next to a plan and counts every trial. An unpinned one counts its
     // accepted steps and its Jacobians, not the retries on a fresh Jacobian with more damping:
     // far from a solution (a long slew's drain spikes) its first steps overshoot, and each retry
     // costs one flight where a Jacobian costs one per unknown.
-    const int iterations = pinned_duration_s_ ? kMaxPinnedIterations : kMaxIterations;
+    const int iterations = pin_ ? kMaxPinnedIterations : kMaxIterations;
     std::vector<double> norms{r.squaredNorm()};  // |r|^2 after each iteration
     const auto budget_left = [&](int it) {
       if (it < iterations) return true;
-      if (pinned_duration_s_ || it >= kMaxConvergingIterations) return false;
+      if (pin_ || it >= kMaxConvergingIterations) return false;
       return norms.back() <= kConvergingShare * norms[norms.size() - 1 - kConvergingSpan];
     };
     // The trial that met the tolerances with kShortenedRatio's margin by the most, where the
@@ -654,7 +668,7 @@ class FamilySolve {
       } else {
         damping *= 10.0;
         if (damping > 1e6) break;
-        if (pinned_duration_s_) ++it;
+        if (pin_) ++it;
       }
     }
     if (*best_ratio > 1.0 && !met.empty()) {
@@ -674,7 +688,12 @@ class FamilySolve {
   std::vector<double> cables_;
   std::array<AxisSetup, kAxisCount> axes_{};
   std::vector<double> swing_allowance_rad_;  // per design cable, from the seed's swing peak
-  std::optional<double> pinned_duration_s_;
+  // The duration the continuation pins, within half its resolution (shorten()).
+  struct Pin {
+    double duration_s;
+    double resolution_s;
+  };
+  std::optional<Pin> pin_;
   double window_periods_{kResidualWindowPeriods};  // residual window of the next flights
 };
 
