@@ -10,6 +10,7 @@ swingfree_core_room(plan
     src/shaped_family.cpp
     src/pulse_family.cpp
     src/drain_spike.cpp
+    src/return_leg.cpp
     src/slow_mode_hold.cpp
     src/family_search.cpp
     src/two_row_lp.cpp

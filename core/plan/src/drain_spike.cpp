@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "solve_family.hpp"
 #include "swingfree/sim/payload.hpp"
 #include "swingfree/sim/servo.hpp"
 
@@ -18,16 +19,11 @@ constexpr int kSeedPasses = 3;
 
 std::optional<DrainSeed> DrainSpikes::seed(
     Axis a, const std::function<RateProfile(double)>& command_for) const {
-  if (a == Axis::hoist || r_.model.actuators.model != ActuatorModel::servo ||
-      r_.saturation != Saturation::allowed) {
-    return std::nullopt;
-  }
-  const ServoParams& p = r_.model.actuators.of(a);
-  double start_error = 0.0;
-  ServoRestBand band;
-  if (!servo_rest_position_error(p, &start_error) || !servo_rest_band(p, &band)) {
-    return std::nullopt;
-  }
+  const std::optional<AxisServo> servo = axis_servo(r_, a, Saturation::allowed);
+  if (!servo) return std::nullopt;
+  const ServoParams& p = *servo->params;
+  const double start_error = servo->start_error_rad;
+  const ServoRestBand& band = servo->band;
   // The band's middle: margin both ways for a servo that is not exactly the model. The joint
   // ends at the command's travel less the error the servo keeps beyond its start error.
   const double target = 0.5 * (band.lo_rad + band.hi_rad);

@@ -22,11 +22,11 @@ struct FamilySearchOutcome {
 };
 
 // How a search treats the servos' slow mode on the servo model (slow_mode_hold.hpp): `ignore`
-// where drain spikes drain the error; `skip` leaves out the coasts whose joints would creep
-// across the hold window beyond kHopelessCreep (a later family waits for them); `wait` also
-// tries coasts with the hold they need, in the order of their seeds' durations (under
-// `saturation: avoid`, where nothing else drains the servos' error, and for a family without
-// drain spikes).
+// where drain spikes drain the error; `skip` leaves out the coasts whose seeds' joints would
+// creep across the hold window beyond kHopelessCreep (a later family waits for them; the pulses'
+// seeds come back against the move there under `saturation: avoid`, return_leg.hpp); `wait`
+// also tries coasts with the hold they need, in the order of their seeds' durations (the shaped
+// steps under `saturation: avoid`, and a family without drain spikes).
 enum class SlowMode { ignore, skip, wait };
 
 // joint_row_weight weighs each joint's two residual rows (its mid-hold error and creep, in

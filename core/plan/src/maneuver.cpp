@@ -175,8 +175,8 @@ double own_time_horizon_s(const ManeuverRequest& r) {
 }
 
 // A servo axis ends its move with the lag of its speed in its position error
-// (servo_slow_mode()), which without saturating drain spikes only the slow mode drains (under
-// Saturation::avoid always, under allowed in the plan that waits where spikes miss): the time
+// (servo_slow_mode()), which without saturating drain spikes or a return leg only the slow mode
+// drains (the plans that wait, under Saturation::avoid and where spikes miss): the time
 // that takes to bring the lag left after the move within the position tolerance, on the slowest
 // such axis.
 double slow_mode_drain_s(const ManeuverRequest& r) {

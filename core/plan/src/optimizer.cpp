@@ -447,8 +447,8 @@ detail::FamilySearchOutcome minimize_time_in_family(Search& search, const Maneuv
                                                     double good_enough_s, bool* drained) {
   const auto count = [&search] { return search.count_evaluation(); };
   // Under `saturation: avoid` the shaped steps wait for the servos' slow mode where a move needs
-  // it; the pulses leave such coasts to them (over the workspace sweep the shaped steps' waiting
-  // plan was the shorter in every case).
+  // it; the pulses overshoot and come back there (return_leg.hpp), and leave the coasts whose
+  // seeds still creep to the shaped steps.
   const bool avoid = r.saturation == Saturation::avoid;
   const auto solve = [&](const detail::SolveFamily& family, detail::SlowMode slow_mode) {
     detail::FamilySearchOutcome out = detail::family_min_time(
@@ -543,7 +543,8 @@ ManeuverPlan minimize_time(Search& search, const ManeuverRequest& r,
       }
     }
   };
-  // Under `saturation: avoid` the long moves wait for the servos' slow mode: no path is shorter.
+  // Under `saturation: avoid` the long moves' plans are set by the servos' slow mode (a wait, or
+  // a return leg that drains it): no path is shorter.
   if (r.saturation == Saturation::allowed) solve_on_other_paths();
   const bool shaped = std::find(bases.begin(), bases.end(), Basis::shaped_step) != bases.end();
   if (best && !best->feasible && shaped && r.saturation == Saturation::allowed &&

@@ -69,6 +69,7 @@ PulseFamily::PulseFamily(const ManeuverRequest& r, DrainSplit split)
       drains_(r, split) {
   for (int i = 0; i < kAxisCount; ++i) {
     if (axes_[i].active) active_.push_back(i);
+    back_speed_limit_[i] = speed_limit(r, static_cast<Axis>(i), -axes_[i].requested);
   }
   luff_still_ = axes_[static_cast<int>(Axis::slew)].active &&
                 !axes_[static_cast<int>(Axis::luff)].active;
@@ -182,22 +183,49 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
       }
       return delayed(runs, ramp_s_);
     };
-    // Drain spikes: the pulses then command the distance the joint ends at.
-    AxisSeed& seed = seeds[i];
-    seed.drain = drains_.seed(a, [&](double commanded) {
+    // A return leg against the move: the optimum for its distance at the speed that way, from
+    // a ramp after the forward pulses' end.
+    const double back_rate = -std::copysign(
+        coast_fraction(a, fraction) * back_speed_limit_[i], s.requested);
+    const auto back_runs_after = [&](double back, double forward_end_s) {
+      return delayed(full_speed_runs(speed_limited_optimum(std::abs(back / back_rate), cable,
+                                                           r_.model.geometry.gravity_mps2)),
+                     forward_end_s + ramp_s_);
+    };
+    // The rate history of the runs, the last `back_count` of them against the move: in order,
+    // as decode() lays them (runs closer than a ramp, narrow ones become triangles two ramps
+    // wide, would otherwise leave the knots unsorted).
+    const auto command_of = [&](const std::vector<Pulse>& runs, std::size_t back_count) {
       std::vector<double> t, v;
-      // In order, as decode() lays them: runs closer than a ramp (narrow ones become triangles
-      // two ramps wide) would otherwise leave the knots unsorted.
       double earliest_s = ramp_s_;
-      for (const Pulse& p : runs_for(commanded)) {
-        append_pulse_in_order(p, rate, ramp_s_, std::numeric_limits<double>::infinity(),
-                              &earliest_s, &t, &v);
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        append_pulse_in_order(runs[k], k + back_count >= runs.size() ? back_rate : rate, ramp_s_,
+                              std::numeric_limits<double>::infinity(), &earliest_s, &t, &v);
       }
       return RateProfile(t, v);
-    });
+    };
+    // Drain spikes: the pulses then command the distance the joint ends at.
+    AxisSeed& seed = seeds[i];
+    seed.drain =
+        drains_.seed(a, [&](double commanded) { return command_of(runs_for(commanded), 0); });
     seed.commanded =
         seed.drain ? seed.drain->commanded : s.requested + dead_zone_shortfall(r_, a, s.requested);
     seed.runs = runs_for(seed.commanded);
+    if (seed.drain) continue;
+    const std::optional<ReturnLegSeed> legs =
+        return_leg_seed(r_, a, [&](double forward, double back) {
+          std::vector<Pulse> runs = runs_for(forward);
+          const std::vector<Pulse> back_runs = back_runs_after(back, runs.back().end_s);
+          runs.insert(runs.end(), back_runs.begin(), back_runs.end());
+          return command_of(runs, back_runs.size());
+        });
+    if (legs) {
+      seed.commanded = legs->forward;
+      seed.runs = runs_for(legs->forward);
+      const std::vector<Pulse> back_runs = back_runs_after(legs->back, seed.runs.back().end_s);
+      seed.runs.insert(seed.runs.end(), back_runs.begin(), back_runs.end());
+      seed.back_pulses = static_cast<int>(back_runs.size());
+    }
   }
   return seeds;
 }
@@ -210,6 +238,10 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
   std::array<AxisSeed, kAxisCount> seeds = axis_seeds(fraction, kind == SlewSeed::planar);
   constexpr int kSlew = static_cast<int>(Axis::slew), kLuff = static_cast<int>(Axis::luff);
   bool excursion = false;
+  if (kind == SlewSeed::plane && (seeds[kSlew].back_pulses > 0 || seeds[kLuff].back_pulses > 0)) {
+    seeds_[{fraction, kind}] = {};  // the plane's pulses have no return leg
+    return {};
+  }
   if (kind == SlewSeed::plane) {
     // The drains' spikes were sized on the straight line's pulses; the solve adapts them.
     const std::optional<SlewLuffPulses> plane =
@@ -238,7 +270,7 @@ std::vector<double> PulseFamily::seed_from(double fraction, SlewSeed kind) const
       x.insert(x.end(), {seed.drain->first_area / speed, seed.drain->end_area / speed});
     }
     layout.push_back({i, static_cast<int>(seed.runs.size()), seed.drain.has_value(),
-                      excursion && i == kLuff});
+                      excursion && i == kLuff, seed.back_pulses});
   }
   x.push_back(0.0);  // hold
   seeded_[fraction] = kind;
@@ -286,9 +318,12 @@ ManeuverPlan PulseFamily::decode(const std::vector<double>& x, double fraction,
     double earliest_s = ramp_s_;
     for (int p = 0; p < entry.pulses; ++p, j += 2) {
       // An excursion raises the boom (the tip moves in), then lowers it.
-      const double rate = coast_fraction(static_cast<Axis>(i), fraction) * setup.speed_limit *
-                          (entry.excursion ? (p % 2 == 0 ? 1.0 : -1.0)
-                                           : std::copysign(1.0, setup.requested));
+      const bool back = p >= entry.pulses - entry.back_pulses;
+      const double rate = coast_fraction(static_cast<Axis>(i), fraction) *
+                          (back ? -std::copysign(back_speed_limit_[i], setup.requested)
+                                : setup.speed_limit * (entry.excursion
+                                                           ? (p % 2 == 0 ? 1.0 : -1.0)
+                                                           : std::copysign(1.0, setup.requested)));
       append_pulse_in_order({x[j], x[j + 1]}, rate, ramp_s_, horizon_s_, &earliest_s, &t, &v);
     }
     last_pulse_end_s = std::max(last_pulse_end_s, t.back());

@@ -7,12 +7,14 @@
 // saturation allowed, where the plane finds pulses), and a moving slew also from the planar
 // pendulum's pulse train (slew_pulse_train.hpp). The hoist, which does not swing the payload, is
 // one pulse. An axis whose servo would end its pulses with a position error beyond its rest band
-// gets drain spikes (drain_spike.hpp).
+// gets drain spikes (drain_spike.hpp) under saturation allowed; under avoid, where its joint
+// would creep across the hold window, it overshoots and comes back (return_leg.hpp).
 #pragma once
 
 #include <map>
 
 #include "drain_spike.hpp"
+#include "return_leg.hpp"
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/plan/slew_luff_pulses.hpp"
 #include "solve_family.hpp"
@@ -47,17 +49,19 @@ class PulseFamily final : public SolveFamily {
     int pulses{0};
     bool drain{false};  // two more unknowns after the pulses: the drain spikes' areas / speed limit
     bool excursion{false};  // the luff's pulses raise the boom and lower it again
+    int back_pulses{0};     // the last pulses run against the move: the return leg
   };
   // One axis' seed from the straight line's optimum or the planar train: its drain spikes, the
-  // distance its pulses command and their runs.
+  // distance its pulses command and their runs, the last back_pulses of them a return leg.
   struct AxisSeed {
     std::optional<DrainSeed> drain;
     double commanded{0.0};
     std::vector<FullSpeedRun> runs;
+    int back_pulses{0};
   };
   // The moving axes' seeds, the slew's from its planar train or the straight line; made once per
-  // coast speed: the plane's seed starts from the straight line's (the commanded distances and
-  // drain spikes, whose sizing takes servo integrations), and replaces the runs.
+  // coast speed: the plane's seed starts from the straight line's (the commanded distances, drain
+  // spikes and return legs, whose sizing takes servo integrations), and replaces the runs.
   const std::array<AxisSeed, kAxisCount>& axis_seeds(double fraction, bool planar_train) const;
   std::vector<double> seed_from(double fraction, SlewSeed kind) const;
   // The slew's and the luff's pulses in the plane for their commanded distances, from t = 0;
@@ -69,6 +73,8 @@ class PulseFamily final : public SolveFamily {
 
   const ManeuverRequest& r_;
   std::array<AxisSetup, kAxisCount> axes_{};
+  // Each axis' speed limit against its move (a return leg's).
+  std::array<double, kAxisCount> back_speed_limit_{};
   std::vector<int> active_;
   double ramp_s_{kMinRamp_s};
   // A slew whose luff stays where it is (a slew alone, or with the hoist): its luff goes out and

@@ -1,12 +1,12 @@
 // Waiting for the servos' slow mode (docs/optimizer.md, "What the servo model allows"). Under
-// `saturation: avoid` no command drains the servo's integral path error faster than its slow
-// mode, nor in a family without drain spikes: a long move must give the joint time to creep onto
-// its target before the hold window. A min_time seed whose joints, from the servo alone
-// (servo_position_errors_rad), would creep across that window by more than kHeldCreep tolerances
-// is also tried with a hold (zero command after the last axis' end) long enough that they do
-// not, on a grid of kHoldStepPeriods longest periods; the solve then tunes it. Beyond
-// kHopelessCreep tolerances only the held seed is tried: the solve's small changes of the
-// commanded distance and levels do not drain that much.
+// `saturation: avoid`, and in a family without drain spikes, a long move that does not come back
+// against itself (return_leg.hpp) must give the joint time to creep onto its target before the
+// hold window: at zero command only the slow mode drains the servo's integral path error. A
+// min_time seed whose joints, from the servo alone (servo_position_errors_rad), would creep
+// across that window by more than kHeldCreep tolerances is also tried with a hold (zero command
+// after the last axis' end) long enough that they do not, on a grid of kHoldStepPeriods longest
+// periods; the solve then tunes it. Beyond kHopelessCreep tolerances only the held seed is
+// tried: the solve's small changes of the commanded distance and levels do not drain that much.
 #pragma once
 
 #include <optional>

@@ -6,6 +6,20 @@
 
 namespace swingfree::detail {
 
+std::optional<AxisServo> axis_servo(const ManeuverRequest& r, Axis a, Saturation mode) {
+  if (a == Axis::hoist || r.model.actuators.model != ActuatorModel::servo ||
+      r.saturation != mode) {
+    return std::nullopt;
+  }
+  AxisServo out;
+  out.params = &r.model.actuators.of(a);
+  if (!servo_rest_position_error(*out.params, &out.start_error_rad) ||
+      !servo_rest_band(*out.params, &out.band)) {
+    return std::nullopt;
+  }
+  return out;
+}
+
 std::array<AxisSetup, kAxisCount> axis_setups(const ManeuverRequest& r) {
   std::array<AxisSetup, kAxisCount> out{};
   for (int i = 0; i < kAxisCount; ++i) {

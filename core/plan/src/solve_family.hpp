@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swingfree/plan/maneuver.hpp"
+#include "swingfree/sim/servo.hpp"
 
 namespace swingfree::detail {
 
@@ -37,6 +38,16 @@ double coast_fraction(Axis a, double fraction);
 // The profile as its command samples every sample_s fly it (linear between samples, zero from
 // the first sample at or after its end): knots on the sample grid wherever the slope changes.
 RateProfile on_sample_grid(const RateProfile& exact, double sample_s);
+// A swinging axis' servo as the drains of its error see it (drain spikes, return legs): its
+// parameters, the position error it rests with at the start and the band it rests in (motor
+// rad). None for the hoist (it does not swing the payload), without the servo model, under
+// another saturation mode than `mode`, and for a servo without a rest state.
+struct AxisServo {
+  const ServoParams* params{nullptr};
+  double start_error_rad{0.0};
+  ServoRestBand band;
+};
+std::optional<AxisServo> axis_servo(const ManeuverRequest& r, Axis a, Saturation mode);
 
 class SolveFamily {
  public:

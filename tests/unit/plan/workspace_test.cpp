@@ -4,9 +4,9 @@
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
 // maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
 // straight line's optimum; a maneuver whose first solves miss Y2 is solved again on other paths
-// and ends within it; long slews whose servo only its slow mode drains (under
-// saturation: avoid) wait for it and then hold the joint, and under allowed the longest slew
-// alone drains it with spikes instead.
+// and ends within it; long slews whose servo's error only its slow mode drains at zero command
+// (under saturation: avoid) overshoot and come back instead of waiting for it, and under allowed
+// the longest slew alone drains it with spikes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -203,39 +203,62 @@ WithoutWait without_final_wait(const ManeuverPlan& plan) {
   return out;
 }
 
-// A plan that waits for the servos' slow mode: feasible when flown again, and the wait is what
-// holds the slew (without it the joint creeps across the hold window beyond its tolerance).
-void expect_held_by_its_wait(const ManeuverRequest& r, const ManeuverResult& res) {
-  ASSERT_TRUE(res.solver.feasible);
-  EXPECT_LE(res.duration_s, time_horizon_s(r));
-  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
-  ASSERT_TRUE(m.completed);
-  EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
-  EXPECT_LE(m.held_joint_error[0], r.position_tolerance_rad);
-  EXPECT_LE(std::abs(m.final_joint_error[0]), r.position_tolerance_rad);
-  const WithoutWait rushed = without_final_wait(res.plan);
-  std::printf("%s: %.2f s, of which %.2f s waiting (yardstick %.2f s)\n",
-              res.solver.stop_reason.c_str(), res.duration_s, rushed.wait_s,
-              duration_yardstick_s(r));
-  const ManeuverMetrics rushed_m = evaluate_plan(r, rushed.plan, r.model);
-  ASSERT_TRUE(rushed_m.completed);
-  EXPECT_GT(rushed_m.held_joint_error[0], r.position_tolerance_rad);
-}
-
-TEST(Workspace, ALongSlewUnderAvoidWaitsForTheSlowModeAndThenHolds) {
+TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
   // Slew 0 -> 180 deg within the linear range: the slew servo's speed loop follows at 0.972 of
   // the command, so its integral path winds up ~3 deg, beyond the 1.36 deg its dead-zone holds,
-  // and without the amplifier's saturation (drain spikes, not allowed here) only the slow
-  // position mode (0.088 1/s) drains it: the plan ends with a wait at zero command while the
-  // joint creeps onto its target (docs/optimizer.md, "What the servo model allows").
+  // and at zero command only the slow position mode (0.088 1/s) drains it: waiting for it, the
+  // plan of the shaped steps alone ends far beyond the yardstick. The default plan overshoots and
+  // comes back instead: commanding against the move drains about 0.03 of every degree commanded
+  // back, so the servo's error ends inside its rest band where the command ends (docs/
+  // optimizer.md, "What the servo model allows"). Checked by flying the plan again.
   ManeuverRequest r;
   r.saturation = Saturation::avoid;
   r.start = {0.0, deg_to_rad(50.0), 1.0};
   r.end = {deg_to_rad(180.0), deg_to_rad(50.0), 1.0};
   const ManeuverResult res = optimize(r);
-  expect_held_by_its_wait(r, res);
-  const double limit = speed_limit(r, Axis::slew, requested_distance(r, Axis::slew));
-  EXPECT_LE(evaluate_plan(r, res.plan, r.model).peak_command_rate[0], limit * (1.0 + 1e-12));
+  ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+  const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
+  ASSERT_TRUE(m.completed);
+  EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
+  EXPECT_LE(m.held_joint_error[0], r.position_tolerance_rad);
+  EXPECT_LE(std::abs(m.final_joint_error[0]), r.position_tolerance_rad);
+  // The command runs back against the move, both ways within the linear range.
+  const RateProfile slew = res.plan.axis[0].to_rate_profile();
+  const auto [lowest, highest] =
+      std::minmax_element(slew.knot_rates().begin(), slew.knot_rates().end());
+  const double back_limit = speed_limit(r, Axis::slew, -1.0);
+  EXPECT_LT(*lowest, -0.5 * back_limit);
+  EXPECT_GE(*lowest, -back_limit * (1.0 + 1e-12));
+  EXPECT_LE(*highest, speed_limit(r, Axis::slew, 1.0) * (1.0 + 1e-12));
+  // Flown on the servo alone, the command's end leaves the error beyond the band the servo
+  // rests in by no more than the joint may still creep: held within a tolerance either side
+  // from tf + T, it creeps at most two tolerances from then, and by then the slow mode has done
+  // 1 - exp(-rate T) of its creep.
+  const ServoParams& servo = r.model.actuators.of(Axis::slew);
+  double start_error = 0.0;
+  ServoRestBand band;
+  ASSERT_TRUE(servo_rest_position_error(servo, &start_error));
+  ASSERT_TRUE(servo_rest_band(servo, &band));
+  const double tolerance = r.position_tolerance_rad * servo.gear_ratio;
+  const double may_creep = 2.0 * tolerance /
+                           std::exp(-servo_slow_mode(servo).rate_per_s * longest_period_s(r));
+  const auto beyond_band = [&](const RateProfile& command) {
+    const double e = servo_end_position_error_rad(servo, command, start_error);
+    return std::max({0.0, e - band.hi_rad, band.lo_rad - e});
+  };
+  EXPECT_LE(beyond_band(slew), may_creep);
+  // The shaped steps alone wait for the slow mode instead: where their motion ends the error is
+  // far beyond what may creep, and the wait makes their plan the longer.
+  ManeuverRequest waiting = r;
+  waiting.basis = Basis::shaped_step;
+  const ManeuverResult waited = optimize(waiting);
+  ASSERT_TRUE(waited.solver.feasible);
+  const WithoutWait rushed = without_final_wait(waited.plan);
+  EXPECT_GT(beyond_band(rushed.plan.axis[0].to_rate_profile()), may_creep);
+  std::printf("overshoot and return: %.2f s; waiting for the slow mode: %.2f s, of which %.2f s "
+              "waiting (yardstick %.2f s)\n",
+              res.duration_s, waited.duration_s, rushed.wait_s, duration_yardstick_s(r));
+  EXPECT_LT(res.duration_s, waited.duration_s);
 }
 
 // Under `saturation: allowed` the longest slews alone drain their servo's error with spikes

@@ -72,8 +72,9 @@ double servo_saturated_joint_speed(const ServoParams& p, bool positive_direction
 // The linear range's slow position mode (docs/physics.md, "Linear range"): its rate, the slow
 // root of tau*s^2 + (1 + kp*Km)*s + ki*Km, about ki*Km/(1 + kp*Km) (1/s; the slew's 0.088), and
 // the lag (1 - Km*kf)/(Km*ki) (s) by which a steady command rate puts the position error beyond
-// its rest band's edge (error = lag * rate). Without saturation nothing drains that error faster
-// than the mode. Zero rate for ki = 0.
+// its rest band's edge (error = lag * rate). At zero command nothing else drains that error; a
+// command against the move drains lag * rate of each unit it travels (the speed loop's
+// shortfall) besides. Zero rate for ki = 0.
 struct ServoSlowMode {
   double rate_per_s{0.0};
   double lag_s{0.0};
