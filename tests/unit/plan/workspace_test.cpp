@@ -5,8 +5,9 @@
 // maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
 // straight line's optimum; a maneuver whose first solves miss Y2 is solved again on other paths
 // and ends within it; long slews whose servo's error only its slow mode drains at zero command
-// (under saturation: avoid) overshoot and come back instead of waiting for it, and under allowed
-// the longest slew alone drains it with spikes.
+// (under saturation: avoid) overshoot and come back instead of waiting for it, though their
+// servo alone cannot come to rest within Y2, and under allowed the longest slew alone drains it
+// with spikes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -259,6 +260,62 @@ TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
               "waiting (yardstick %.2f s)\n",
               res.duration_s, waited.duration_s, rushed.wait_s, duration_yardstick_s(r));
   EXPECT_LT(res.duration_s, waited.duration_s);
+}
+
+// Why the long slews under avoid still end beyond Y2: their servo alone, without the payload,
+// cannot be brought to rest that soon. The fastest command is a forward leg at the linear-range
+// speed, then a return at the speed back (the servo's linear part has real poles: leaving out its
+// millisecond motor pole, a time-optimal command switches once); for each duration up to Y2 the
+// return's length that leaves the joint at rest on its target is found by bisection, and in
+// every case the joint would still creep across the hold window (from tf + T) by more than the
+// two tolerances it may move there.
+// Sweep seed 1's maneuver 19, a 98 deg slew on 1.26 m: Y2 8.94 s, within which it creeps at
+// least 0.95 deg; the same search rests it from about 14.1 s, its plan (the swing cancelled too)
+// takes 16.68 s.
+TEST(Workspace, ALongSlewsServoAloneCannotRestWithinY2UnderAvoid) {
+  const ManeuverRequest r = request({{159.06, 39.69, 1.26}, {256.84, 39.69, 1.26}, kAvoid});
+  const ServoParams& servo = r.model.actuators.of(Axis::slew);
+  double start_error = 0.0;
+  ServoRestBand band;
+  ASSERT_TRUE(servo_rest_position_error(servo, &start_error));
+  ASSERT_TRUE(servo_rest_band(servo, &band));
+  const double travel = requested_distance(r, Axis::slew);
+  const double forward_rate = speed_limit(r, Axis::slew, 1.0);
+  const double back_rate = -speed_limit(r, Axis::slew, -1.0);
+  const double ramp_s = 0.02, period_s = longest_period_s(r);
+  const double y2_s = second_duration_yardstick_s(r);
+  // The joint where it comes to rest (the error clamped into the band) and its creep from
+  // tf + T on, for a forward leg ending at switch_s and a return ending at end_s.
+  struct Rest {
+    double joint_rad;
+    double creep_rad;
+  };
+  const auto rest_of = [&](double switch_s, double end_s) {
+    const RateProfile command({0.0, ramp_s, switch_s - 0.5 * ramp_s, switch_s + 0.5 * ramp_s,
+                               end_s - ramp_s, end_s},
+                              {0.0, forward_rate, forward_rate, back_rate, back_rate, 0.0});
+    const std::vector<double> e =
+        servo_position_errors_rad(servo, command, start_error, {end_s, end_s + period_s});
+    const double resting = std::clamp(e[0], band.lo_rad, band.hi_rad);
+    const double commanded = forward_rate * (switch_s - 0.5 * ramp_s) +
+                             back_rate * (end_s - switch_s - 0.5 * ramp_s);
+    return Rest{commanded - (resting - start_error) / servo.gear_ratio,
+                std::abs(e[1] - resting) / servo.gear_ratio};
+  };
+  double least_creep = 1e9;
+  for (double end_s = travel / forward_rate + 0.1; end_s <= y2_s; end_s += 0.1) {
+    // The switch that puts the resting joint on its target: later switches travel further.
+    double lo = 0.5 * end_s, hi = end_s - 2.0 * ramp_s;
+    if (rest_of(hi, end_s).joint_rad < travel) continue;  // cannot even reach it
+    for (int k = 0; k < 50; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (rest_of(mid, end_s).joint_rad < travel ? lo : hi) = mid;
+    }
+    least_creep = std::min(least_creep, rest_of(hi, end_s).creep_rad);
+  }
+  std::printf("least creep across the hold window within Y2 (%.2f s): %.3f deg (may: %.3f)\n",
+              y2_s, rad_to_deg(least_creep), rad_to_deg(2.0 * r.position_tolerance_rad));
+  EXPECT_GT(least_creep, 2.0 * r.position_tolerance_rad);
 }
 
 // Under `saturation: allowed` the longest slews alone drain their servo's error with spikes
