@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -155,6 +156,40 @@ struct FlightRecord {
   std::vector<FlightCheckpoint> checkpoints;  // at samples 0, kCheckpointSamples, ...
 };
 
+// The plan started at once: where every active axis' command (rate histories only, each moving)
+// is still zero for whole command samples after t = 0, all of them shifted earlier by those
+// samples. The crane rests in equilibrium until its first command, so the shifted plan flies the
+// same maneuver, sooner; a solve can leave its first pulse late (nothing pulls it to t = 0).
+ManeuverPlan started_at_once(const ManeuverPlan& plan, double sample_s) {
+  double idle_s = std::numeric_limits<double>::infinity();
+  for (const AxisManeuver& axis : plan.axis) {
+    if (!axis.active) continue;
+    if (axis.basis != Basis::piecewise_linear) return plan;
+    const std::vector<double>& v = axis.knots.knot_rates();
+    const auto moving = std::find_if(v.begin(), v.end(), [](double rate) { return rate != 0.0; });
+    if (moving == v.end()) return plan;
+    const std::size_t k = static_cast<std::size_t>(moving - v.begin());
+    idle_s = std::min(idle_s, k == 0 ? 0.0 : axis.knots.knot_times_s()[k - 1]);
+  }
+  const double shift_s = std::floor(idle_s / sample_s + 1e-9) * sample_s;
+  if (!(shift_s > 0.0) || !std::isfinite(shift_s)) return plan;  // no active axis: infinite
+  ManeuverPlan out = plan;
+  for (AxisManeuver& axis : out.axis) {
+    if (!axis.active) continue;
+    std::vector<double> t, v;
+    const std::vector<double>& t0 = axis.knots.knot_times_s();
+    const std::vector<double>& v0 = axis.knots.knot_rates();
+    for (std::size_t k = 0; k < t0.size(); ++k) {
+      if (t0[k] < shift_s) continue;
+      if (t.empty() && t0[k] > shift_s) t.push_back(0.0), v.push_back(0.0);
+      t.push_back(t0[k] - shift_s);
+      v.push_back(v0[k]);
+    }
+    axis.knots = RateProfile(t, v);
+  }
+  return out;
+}
+
 class FamilySolve {
  public:
   FamilySolve(const ManeuverRequest& r, const SolveFamily& family, bool exhaustive,
@@ -207,7 +242,8 @@ class FamilySolve {
           out.stop_reason = "cancelled or evaluation budget reached";
           break;
         }
-        const ManeuverPlan shortened = family_.plan_at(x, fraction);
+        const ManeuverPlan shortened =
+            started_at_once(family_.plan_at(x, fraction), 1.0 / r_.sample_hz);
         if (!out.feasible || shortened.duration_s() < out.plan.duration_s()) {
           out.feasible = true;
           out.worst_ratio = ratio;

@@ -271,7 +271,7 @@ TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
 // two tolerances it may move there.
 // Sweep seed 1's maneuver 19, a 98 deg slew on 1.26 m: Y2 8.94 s, within which it creeps at
 // least 0.95 deg; the same search rests it from about 14.1 s, its plan (the swing cancelled too)
-// takes 16.68 s.
+// takes 16.67 s.
 TEST(Workspace, ALongSlewsServoAloneCannotRestWithinY2UnderAvoid) {
   const ManeuverRequest r = request({{159.06, 39.69, 1.26}, {256.84, 39.69, 1.26}, kAvoid});
   const ServoParams& servo = r.model.actuators.of(Axis::slew);
