@@ -2,7 +2,8 @@
 // (three axes, slew and luff, slew only, luff only, hoist only, 1-3 deg moves; both saturation
 // modes), each within the yardstick Y (duration_yardstick_s) and checked by flying its plan
 // again rather than by trusting the solver's flag; a larger max_duration never gives a longer
-// maneuver; a slew alone raises the luff and lowers it again to end within Y2, a little above the
+// maneuver; plans start at once, and delayed they fly the same; a slew alone raises the luff and
+// lowers it again to end within Y2, a little above the
 // straight line's optimum; a maneuver whose first solves miss Y2 is solved again on other paths
 // and ends within it; long slews whose servo's error only its slow mode drains at zero command
 // (under saturation: avoid) overshoot and come back instead of waiting for it, though their
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -125,6 +127,44 @@ TEST(Workspace, ABoundBelowTheShortestPlanIsReportedNotMet) {
   const ManeuverResult res = optimize(r);
   EXPECT_FALSE(res.solver.feasible);
   ASSERT_FALSE(res.solver.violations.empty());
+}
+
+// The crane rests in equilibrium until its first command, so a plan delayed by whole command
+// samples flies the same maneuver, later: the min_time plans start at once (a solve that leaves
+// its first pulse late has its plan shifted earlier; docs/optimizer.md, "Started at once").
+TEST(Workspace, PlansStartAtOnceAndADelayOnlyMovesTheirEnd) {
+  for (const Case& c : {kCases[0], kCases[7], kCases[10]}) {
+    const ManeuverRequest r = request(c);
+    const ManeuverResult res = optimize(r);
+    ASSERT_TRUE(res.solver.feasible);
+    const double sample_s = 1.0 / r.sample_hz, delay_s = 25.0 * sample_s;
+    double first_move_s = std::numeric_limits<double>::infinity();
+    ManeuverPlan delayed = res.plan;
+    for (int a = 0; a < kAxisCount; ++a) {
+      if (!res.plan.axis[a].active) continue;
+      const RateProfile command = res.plan.axis[a].to_rate_profile();
+      std::vector<double> t{0.0}, v{0.0};
+      for (std::size_t k = 0; k < command.knot_rates().size(); ++k) {
+        if (command.knot_rates()[k] != 0.0 && k > 0) {
+          first_move_s = std::min(first_move_s, command.knot_times_s()[k - 1]);
+        }
+        t.push_back(command.knot_times_s()[k] + delay_s);
+        v.push_back(command.knot_rates()[k]);
+      }
+      delayed.axis[a].basis = Basis::piecewise_linear;
+      delayed.axis[a].knots = RateProfile(t, v);
+    }
+    EXPECT_LT(first_move_s, sample_s);
+    EXPECT_NEAR(delayed.duration_s(), res.plan.duration_s() + delay_s, 1e-9);
+    const ManeuverMetrics now = evaluate_plan(r, res.plan, r.model);
+    const ManeuverMetrics later = evaluate_plan(r, delayed, r.model);
+    ASSERT_TRUE(now.completed && later.completed);
+    EXPECT_NEAR(later.residual_of_peak_pct, now.residual_of_peak_pct, 1e-6);
+    for (int a = 0; a < kAxisCount; ++a) {
+      EXPECT_NEAR(later.held_joint_error[a], now.held_joint_error[a], 1e-9);
+      EXPECT_NEAR(later.final_joint_error[a], now.final_joint_error[a], 1e-9);
+    }
+  }
 }
 
 // On its circle the tip's swing turns away from the slew's stop: the slew's own timing needs
