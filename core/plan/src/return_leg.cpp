@@ -59,7 +59,7 @@ std::optional<ReturnLegSeed> return_leg_seed(
                                                 start_error) -
                    target);
   };
-  double lo = 0.0, f_lo = beyond(0.0);
+  double lo = 0.0, f_lo = sign * (servo_end_position_error_rad(p, plain, start_error) - target);
   if (f_lo <= 0.0) return std::nullopt;  // the plain command ends inside the band
   // A first bracket from the follow-up's shortfall, 1 - Km (kp + kf) / (1 + Km kp) = lag * rate
   // of every unit commanded back, the slow mode's own drain meanwhile left out (it only helps).
