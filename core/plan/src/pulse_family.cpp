@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "return_leg.hpp"
 #include "swingfree/plan/plan_encoding.hpp"
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/plan/slew_pulse_train.hpp"

@@ -14,7 +14,6 @@
 #include <map>
 
 #include "drain_spike.hpp"
-#include "return_leg.hpp"
 #include "swingfree/plan/reference_duration.hpp"
 #include "swingfree/plan/slew_luff_pulses.hpp"
 #include "solve_family.hpp"
