@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include "return_leg.hpp"
@@ -188,10 +189,15 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
     // a ramp after the forward pulses' end.
     const double back_rate = -std::copysign(
         coast_fraction(a, fraction) * back_speed_limit_[i], s.requested);
-    const auto back_runs_after = [&](double back, double forward_end_s) {
-      return delayed(full_speed_runs(speed_limited_optimum(std::abs(back / back_rate), cable,
-                                                           r_.model.geometry.gravity_mps2)),
-                     forward_end_s + ramp_s_);
+    // The runs of both legs and how many of them run back.
+    const auto legs_runs = [&](double forward, double back) {
+      std::vector<Pulse> runs = runs_for(forward);
+      const std::vector<Pulse> back_runs =
+          delayed(full_speed_runs(speed_limited_optimum(std::abs(back / back_rate), cable,
+                                                        r_.model.geometry.gravity_mps2)),
+                  runs.back().end_s + ramp_s_);
+      runs.insert(runs.end(), back_runs.begin(), back_runs.end());
+      return std::pair{runs, back_runs.size()};
     };
     // The rate history of the runs, the last `back_count` of them against the move: in order,
     // as decode() lays them (runs closer than a ramp, narrow ones become triangles two ramps
@@ -215,17 +221,14 @@ const std::array<PulseFamily::AxisSeed, kAxisCount>& PulseFamily::axis_seeds(
     if (seed.drain) continue;
     const std::optional<ReturnLegSeed> legs =
         return_leg_seed(r_, a, [&](double forward, double back) {
-          std::vector<Pulse> runs = runs_for(forward);
-          const std::vector<Pulse> back_runs = back_runs_after(back, runs.back().end_s);
-          runs.insert(runs.end(), back_runs.begin(), back_runs.end());
-          return command_of(runs, back_runs.size());
+          const auto [runs, back_count] = legs_runs(forward, back);
+          return command_of(runs, back_count);
         });
     if (legs) {
       seed.commanded = legs->forward;
-      seed.runs = runs_for(legs->forward);
-      const std::vector<Pulse> back_runs = back_runs_after(legs->back, seed.runs.back().end_s);
-      seed.runs.insert(seed.runs.end(), back_runs.begin(), back_runs.end());
-      seed.back_pulses = static_cast<int>(back_runs.size());
+      std::size_t back_count = 0;
+      std::tie(seed.runs, back_count) = legs_runs(legs->forward, legs->back);
+      seed.back_pulses = static_cast<int>(back_count);
     }
   }
   return seeds;

@@ -43,15 +43,15 @@ std::optional<ReturnLegSeed> return_leg_seed(
   const double kept = (target - start_error) / p.gear_ratio;
   const auto forward_for = [&](double back) { return requested + kept + sign * back; };
 
-  // Without a return: the joint's creep across the hold window, as slow_mode_hold() measures it
-  // (at rest the joint moves by what the error loses).
+  // Without a return: the error where the command ends, and the joint's creep across the hold
+  // window as slow_mode_hold() measures it (at rest the joint moves by what the error loses).
   const RateProfile plain = command_for(forward_for(0.0), 0.0);
   const double end_s = plain.end_time_s();
   const std::vector<double> errors = servo_position_errors_rad(
       p, plain, start_error,
-      {end_s + longest_period_s(r),
+      {end_s, end_s + longest_period_s(r),
        end_s + kResidualWindowPeriods * pendulum_period_s(r.model.geometry, r.end.cable_m)});
-  if (std::abs(errors[0] - errors[1]) <= kHopelessCreep * tolerance) return std::nullopt;
+  if (std::abs(errors[1] - errors[2]) <= kHopelessCreep * tolerance) return std::nullopt;
 
   // How far the error ends beyond the target on the move's side; falls as the return grows.
   const auto beyond = [&](double back) {
@@ -59,7 +59,7 @@ std::optional<ReturnLegSeed> return_leg_seed(
                                                 start_error) -
                    target);
   };
-  double lo = 0.0, f_lo = sign * (servo_end_position_error_rad(p, plain, start_error) - target);
+  double lo = 0.0, f_lo = sign * (errors[0] - target);
   if (f_lo <= 0.0) return std::nullopt;  // the plain command ends inside the band
   // A first bracket from the follow-up's shortfall, 1 - Km (kp + kf) / (1 + Km kp) = lag * rate
   // of every unit commanded back, the slow mode's own drain meanwhile left out (it only helps).
