@@ -258,12 +258,16 @@ TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
   r.end = {deg_to_rad(180.0), deg_to_rad(50.0), 1.0};
   const ManeuverResult res = optimize(r);
   ASSERT_TRUE(res.solver.feasible) << res.solver.stop_reason;
+  EXPECT_LE(res.duration_s, time_horizon_s(r));
   const ManeuverMetrics m = evaluate_plan(r, res.plan, r.model);
   ASSERT_TRUE(m.completed);
   EXPECT_LE(m.residual_of_peak_pct, r.residual_tolerance_pct);
   EXPECT_LE(m.held_joint_error[0], r.position_tolerance_rad);
   EXPECT_LE(std::abs(m.final_joint_error[0]), r.position_tolerance_rad);
-  // The command runs back against the move, both ways within the linear range.
+  // The command runs back against the move, both ways within the linear range: each direction's
+  // own limit on the knots, and the flown peak within the larger of the two (the return runs at
+  // the speed back, above the speed forward: the one limit of a plan that never turns no longer
+  // bounds it).
   const RateProfile slew = res.plan.axis[0].to_rate_profile();
   const auto [lowest, highest] =
       std::minmax_element(slew.knot_rates().begin(), slew.knot_rates().end());
@@ -271,6 +275,8 @@ TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
   EXPECT_LT(*lowest, -0.5 * back_limit);
   EXPECT_GE(*lowest, -back_limit * (1.0 + 1e-12));
   EXPECT_LE(*highest, speed_limit(r, Axis::slew, 1.0) * (1.0 + 1e-12));
+  EXPECT_LE(m.peak_command_rate[0],
+            std::max(back_limit, speed_limit(r, Axis::slew, 1.0)) * (1.0 + 1e-12));
   // Flown on the servo alone, the command's end leaves the error beyond the band the servo
   // rests in by no more than the joint may still creep: held within a tolerance either side
   // from tf + T, it creeps at most two tolerances from then, and by then the slow mode has done
@@ -294,8 +300,14 @@ TEST(Workspace, ALongSlewUnderAvoidOvershootsAndComesBackInsteadOfWaiting) {
   waiting.basis = Basis::shaped_step;
   const ManeuverResult waited = optimize(waiting);
   ASSERT_TRUE(waited.solver.feasible);
+  EXPECT_LE(waited.duration_s, time_horizon_s(r));
   const WithoutWait rushed = without_final_wait(waited.plan);
   EXPECT_GT(beyond_band(rushed.plan.axis[0].to_rate_profile()), may_creep);
+  // Flown without its wait, that plan leaves the slew creeping beyond its tolerance: the wait is
+  // what holds it.
+  const ManeuverMetrics rushed_m = evaluate_plan(r, rushed.plan, r.model);
+  ASSERT_TRUE(rushed_m.completed);
+  EXPECT_GT(rushed_m.held_joint_error[0], r.position_tolerance_rad);
   std::printf("overshoot and return: %.2f s; waiting for the slow mode: %.2f s, of which %.2f s "
               "waiting (yardstick %.2f s)\n",
               res.duration_s, waited.duration_s, rushed.wait_s, duration_yardstick_s(r));
